@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.20)
+project(floatsph LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's double-precision Bullet; see shared/design/BULLET.md.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+if(TARGET yaml-cpp::yaml-cpp)
+  set(FLOATSPH_YAML yaml-cpp::yaml-cpp)
+else()
+  set(FLOATSPH_YAML yaml-cpp)
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(sph)
+add_subdirectory(bodies)
+add_subdirectory(configs)
+add_subdirectory(coupling)
+
+enable_testing()
+add_subdirectory(tests)

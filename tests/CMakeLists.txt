@@ -1,0 +1,23 @@
+include(GoogleTest)
+# One test executable per area, so that each area builds on its own.
+set(area_libs_sph floatsph_sph)
+set(area_libs_io floatsph_sph)
+set(area_libs_configs floatsph_configs)
+set(area_libs_bodies floatsph_bodies)
+set(area_libs_coupling floatsph_coupling)
+set(area_libs_integration floatsph_coupling)
+foreach(area sph io configs bodies coupling integration)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(sources)
+    add_executable(test_${area} ${sources})
+    target_link_libraries(test_${area} PRIVATE ${area_libs_${area}} GTest::gtest_main)
+    target_compile_definitions(test_${area} PRIVATE
+      FLOATSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      FLOATSPH_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+    if(area STREQUAL "integration" OR area STREQUAL "coupling")
+      add_dependencies(test_${area} floatsph)
+      target_compile_definitions(test_${area} PRIVATE FLOATSPH_BINARY="$<TARGET_FILE:floatsph>")
+    endif()
+    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()
