@@ -1,0 +1,67 @@
+// The rigid-body side as the fluid sees it. Implementations: BulletEngine
+// (contacts, hinges) and AnalyticEngine (free Newton-Euler, no contacts).
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "bodies/body_description.h"
+#include "bodies/contact_params.h"
+#include "bodies/hinge_description.h"
+#include "bodies/mooring_law.h"
+#include "sph/real.h"
+
+namespace floatsph {
+
+// Pose and twist of a body, world frame. position is the centre of mass;
+// orientation turns shape coordinates into world directions. Accelerations
+// are (v_new - v_old) / dt over the last advance (exact for prescribed bodies).
+struct BodyState {
+  Vec3 position = Vec3::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Vec3 linear_velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+  Vec3 linear_acceleration = Vec3::Zero();
+  Vec3 angular_acceleration = Vec3::Zero();
+};
+
+// A mooring line evaluated at the current poses.
+struct MooringState {
+  Real tension = 0;  // N, positive pulls
+  Real stretch = 0;  // m
+  Vec3 force = Vec3::Zero();  // on the body, world frame
+};
+
+struct EngineOptions {
+  Real max_substep = 1e-4;    // s, longest internal step of advance()
+  int solver_iterations = 10;  // Bullet constraint-solver iterations
+};
+
+class BodyEngine {
+ public:
+  virtual ~BodyEngine() = default;
+  // Returns the body index 0, 1, 2, ... Throws std::invalid_argument for a
+  // description that fails validate_body_description.
+  virtual int add_body(const BodyDescription& body) = 0;
+  virtual int add_mooring(const MooringLine& line) = 0;
+  // Hinge to the ground or between two bodies; an engine without joints throws.
+  virtual int add_hinge(const HingeDescription& hinge) = 0;
+  // Tank walls and floor for collisions (world box min..max). In 2D give a y
+  // range that covers [-0.5, 0.5]. An engine without contacts ignores them.
+  virtual void add_static_box(const Vec3& min, const Vec3& max, const ContactParams& contact) {}
+  // The engine applies m g to free bodies itself; the fluid side hands over
+  // only the fluid wrench.
+  virtual void set_gravity(const Vec3& g) = 0;
+  // Fluid force and moment about the centre of mass, world frame; held until
+  // changed.
+  virtual void set_fluid_wrench(int body, const Vec3& force, const Vec3& moment_about_com) = 0;
+  // Advance all bodies by dt in equal internal steps of at most max_substep.
+  // Prescribed bodies follow their motion exactly, fixed bodies stay.
+  virtual void advance(Real dt) = 0;
+  virtual BodyState state(int body) const = 0;
+  virtual MooringState mooring_state(int line) const = 0;
+  virtual Real time() const = 0;
+  virtual int body_count() const = 0;
+  virtual int mooring_count() const = 0;
+};
+
+}  // namespace floatsph

@@ -1,0 +1,90 @@
+// The probes and output sections.
+#include "configs/scene_sections.h"
+
+namespace floatsph {
+namespace {
+
+int read_axis(const Field& f, int dimension) {
+  const std::string a = f.text();
+  if (a == "x") return 0;
+  if (a == "y" && dimension == 3) return 1;
+  if (a == "z") return 2;
+  fail_choice(f, a, dimension == 2 ? std::vector<std::string>{"x", "z"}
+                                   : std::vector<std::string>{"x", "y", "z"});
+}
+
+int read_direction(const Field& f) {
+  const std::string d = f.text();
+  if (d == "+" || d == "max" || d == "positive") return 1;
+  if (d == "-" || d == "min" || d == "negative") return -1;
+  fail_choice(f, d, {"+", "-", "max", "min"});
+}
+
+ProbeConfig read_probe(const Field& field, int dimension, std::size_t index) {
+  MapReader m(field, {"name", "type", "at", "x", "y", "axis", "direction"});
+  ProbeConfig p;
+  p.type = m.required("type").choice<ProbeType>();
+  const std::string type(enum_name(p.type));
+  p.name = m.text("name", type + "_" + std::to_string(index));
+  if (auto f = m.find("name")) f->require(!p.name.empty() && p.name != "t", "must be a non-empty name other than 't'");
+
+  switch (p.type) {
+    case ProbeType::Pressure:
+      m.only({"name", "type", "at"}, "a pressure probe");
+      p.at = m.required("at").point(dimension);
+      break;
+    case ProbeType::Elevation:
+      if (dimension == 2) {
+        m.only({"name", "type", "x"}, "a 2D elevation probe");
+        p.at.x() = m.required("x").real();
+      } else {
+        m.only({"name", "type", "x", "y"}, "a 3D elevation probe");
+        p.at.x() = m.required("x").real();
+        p.at.y() = m.required("y").real();
+      }
+      break;
+    case ProbeType::Front:
+      m.only({"name", "type", "axis", "direction"}, "a front probe");
+      p.axis = m.has("axis") ? read_axis(m.at("axis"), dimension) : 0;
+      p.direction = m.has("direction") ? read_direction(m.at("direction")) : 1;
+      break;
+    case ProbeType::KineticEnergy:
+    case ProbeType::Mass:
+      m.only({"name", "type"}, "a " + type + " probe");
+      break;
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<ProbeConfig> read_probes(const Field& field, int dimension) {
+  std::vector<ProbeConfig> probes;
+  const auto items = field.items();
+  for (std::size_t i = 0; i < items.size(); ++i) probes.push_back(read_probe(items[i], dimension, i));
+  return probes;
+}
+
+OutputConfig read_output(const Field& field) {
+  MapReader m(field, {"particles", "fields"});
+  OutputConfig out;
+  out.particles = m.boolean("particles", out.particles);
+  if (auto f = m.find("fields")) {
+    const std::vector<std::string> allowed{"velocity", "pressure", "density", "mass",
+                                           "kind",     "body",     "id",      "normal"};
+    out.fields.clear();
+    for (const auto& item : f->items()) {
+      const std::string name = item.text();
+      bool known = false;
+      for (const auto& a : allowed) known = known || a == name;
+      if (!known) fail_choice(item, name, allowed);
+      for (const auto& seen : out.fields) {
+        if (seen == name) item.fail("field '" + name + "' is listed twice");
+      }
+      out.fields.push_back(name);
+    }
+  }
+  return out;
+}
+
+}  // namespace floatsph

@@ -1,0 +1,280 @@
+// SceneConfig: the whole scene as plain C++ structs, every default filled in.
+//
+// Filled by load_scene() (configs/scene_loader.h), the one place that reads
+// YAML. Nothing here depends on yaml-cpp. configs/KEYS.md lists the YAML
+// key behind every field.
+//
+// Conventions (see shared/design/ARCHITECTURE.md):
+// - SI units. Points and vectors are always 3D (x, y, z) here. 2D scenes live
+//   in the x-z plane: the YAML [x, z] becomes (x, 0, z); y components are 0.
+// - Orientation is a unit quaternion. In 2D a body turns about the y axis
+//   only; YAML angles in 2D are counter-clockwise in the x-z view (x right,
+//   z up), which is a positive rotation about -y.
+// - Angular velocities are world vectors in rad/s (in 2D: (0, -w, 0) for a
+//   counter-clockwise rate w).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "configs/config_enums.h"
+#include "sph/real.h"
+
+namespace floatsph {
+
+using Quat = Eigen::Quaternion<Real>;
+
+struct TimeConfig {
+  Real end = 0;              // required, > 0
+  Real output_interval = 0;  // particle snapshots; default end / 50
+  Real probe_interval = 0;   // probes.csv, bodies.csv, moorings.csv; default output_interval / 10
+  Real dt_min = 1e-9;        // a time step below this is a fault
+  Real dt_max = 0;           // 0 = no upper limit
+  long long max_steps = 0;   // 0 = no limit
+};
+
+struct FluidBlock {
+  FluidBlockKind kind = FluidBlockKind::Box;
+  // Box: its corners. Polygon: the bounding box of `points`.
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+  std::vector<Vec3> points;        // polygon (2D only), (x, 0, z), as written
+  Vec3 velocity = Vec3::Zero();    // initial velocity of the block's particles
+};
+
+struct FluidConfig {
+  Real density = 1000;     // rest density rho0, kg/m^3
+  Real dp = 0;             // particle spacing, required, > 0
+  // Numerical sound speed c0 (m/s). Always filled: when sound_speed_auto the
+  // loader derives c0 = 10 * max(sqrt(2 |g| H_max), largest body or fluid
+  // speed at start), H_max = highest block top above the tank floor.
+  Real sound_speed = 0;
+  bool sound_speed_auto = true;
+  Real gamma = 7;          // Tait exponent
+  std::vector<FluidBlock> blocks;  // at least one
+};
+
+struct TankConfig {
+  // The fluid-side interior; wall particles are placed outside [min, max].
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+  bool open_top = false;
+  int layers = 0;  // wall particle layers; resolved (never 0 after loading)
+};
+
+// A 2D wall along a polyline. Walking along the points, the fluid side is on
+// the left and the wall layers go to the right.
+struct WallConfig {
+  std::vector<Vec3> points;  // at least 2, (x, 0, z)
+  bool closed = false;       // join the last point back to the first
+  int layers = 0;            // resolved like the tank's
+};
+
+struct DomainConfig {
+  TankConfig tank;
+  std::vector<WallConfig> walls;  // 2D only
+  // Particles farther than this outside the tank box have escaped (a fault).
+  // Default: half the largest tank extent.
+  Real bounds_margin = 0;
+};
+
+struct ViscosityConfig {
+  ViscosityModel model = ViscosityModel::Artificial;
+  Real alpha = 0.01;    // artificial viscosity coefficient
+  Real nu = 1e-6;       // kinematic viscosity (laminar, laminar_sps), m^2/s
+  Real sps_cs = 0.12;   // Smagorinsky constant
+  Real sps_ci = 0.0066; // SPS isotropic constant C_I
+};
+
+struct DensityDiffusionConfig {
+  DensityDiffusionModel model = DensityDiffusionModel::Fourtakas;
+  Real delta = 0.1;
+};
+
+struct XsphConfig {
+  bool enabled = false;
+  Real epsilon = 0.5;
+};
+
+struct TensileCorrectionConfig {
+  bool enabled = false;
+  Real epsilon = 0.2;
+};
+
+// Filled first from the preset, then overridden key by key.
+struct SchemeConfig {
+  Preset preset = Preset::Modern;
+  KernelKind kernel = KernelKind::WendlandC2;
+  Real h_over_dp = 1.5;  // h = h_over_dp * dp; YAML `coefh` c gives c * sqrt(dimension)
+  ViscosityConfig viscosity;
+  DensityDiffusionConfig density_diffusion;
+  BoundaryKind boundary = BoundaryKind::Dbc;
+  IntegratorKind integrator = IntegratorKind::Symplectic;
+  Real cfl = 0.2;
+  XsphConfig xsph;
+  int shepard_every = 0;  // Shepard density filter every N steps; 0 = off
+  TensileCorrectionConfig tensile_correction;
+  bool shifting = false;
+};
+
+struct ProbeConfig {
+  std::string name;  // probes.csv column
+  ProbeType type = ProbeType::Pressure;
+  // pressure: the point. elevation: the vertical line at x = at.x() (and in
+  // 3D y = at.y()); at.z() is 0 and unused. front, kinetic_energy, mass: unused.
+  Vec3 at = Vec3::Zero();
+  int axis = 0;       // front: 0 = x, 1 = y, 2 = z
+  int direction = 1;  // front: +1 largest coordinate, -1 smallest
+};
+
+struct OutputConfig {
+  bool particles = true;  // write particles/*.vtu and particles.pvd
+  // Particle fields in the snapshots, from: velocity, pressure, density,
+  // mass, kind, body, id, normal (positions are always written).
+  std::vector<std::string> fields{"velocity", "pressure", "density", "kind", "body"};
+};
+
+// Shape coordinates are the shape's own: box, circle, sphere and cylinder are
+// centred on their origin; a wedge has its keel (apex) at the origin pointing
+// down (-z) and its top edge at height (breadth/2) tan(deadrise); polygon
+// points are as written (counter-clockwise).
+struct ShapeConfig {
+  ShapeType type = ShapeType::Box;
+  Vec3 size = Vec3::Zero();  // box: full side lengths; 2D (sx, 0, sz)
+  Real radius = 0;           // circle, sphere, cylinder
+  Real breadth = 0;          // wedge: full width of the top edge
+  Real deadrise_deg = 0;     // wedge: angle between each side and the horizontal
+  Real length = 0;           // 3D cylinder: length along the body's y axis
+  std::vector<Vec3> points;  // polygon (2D), (x, 0, z)
+};
+
+// One row of a prescribed-motion table; linear in between rows, the last row
+// held after the table ends.
+struct VelocitySample {
+  Real t = 0;
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+};
+
+// constant: velocity = BodyConfig::velocity, angular_velocity likewise.
+// sinusoid: displacement from the start position is
+//   amplitude * (sin(w t + phase) - sin(phase)), w = 2 pi / period,
+//   so velocity(t) = BodyConfig::velocity + w * amplitude * cos(w t + phase).
+// table: velocity and angular velocity from `table`.
+struct PrescribedMotionConfig {
+  PrescribedType type = PrescribedType::Constant;
+  Vec3 amplitude = Vec3::Zero();  // m
+  Real period = 0;                // s
+  Real phase = 0;                 // rad
+  std::vector<VelocitySample> table;
+};
+
+// Free degrees of freedom of a free body (world axes).
+struct DofMask {
+  bool x = true, y = true, z = true, rx = true, ry = true, rz = true;
+};
+
+struct ContactConfig {
+  Real restitution = 0;
+  Real friction = 0.5;
+};
+
+struct ShellConfig {
+  // Default: lattice for the paper preset, surface for modern.
+  ShellPlacement placement = ShellPlacement::Surface;
+  int layers = 0;  // resolved like the tank's
+};
+
+struct BodyConfig {
+  std::string name;
+  ShapeConfig shape;
+  Vec3 position = Vec3::Zero();  // world position of the centre of mass
+  Real angle_deg = 0;            // 2D: as given (counter-clockwise); 3D: 0
+  Quat orientation = Quat::Identity();  // resolved in 2D and 3D
+  // Both filled: the one not given is derived from the shape's exact area
+  // (2D, per metre) or volume (3D). mass_given says which one was input.
+  Real density = 0;
+  Real mass = 0;
+  bool mass_given = false;
+  Vec3 center_of_mass = Vec3::Zero();  // in shape coordinates; default the centroid
+  bool center_of_mass_given = false;
+  // About the centre of mass, body axes. Only when given: 2D gives I_yy per
+  // metre (stored at (1,1), the rest zero); 3D a full symmetric matrix.
+  std::optional<Mat3> inertia;
+  MotionKind motion = MotionKind::Free;
+  Vec3 velocity = Vec3::Zero();          // initial (free) or constant part (prescribed)
+  Vec3 angular_velocity = Vec3::Zero();  // world, rad/s
+  PrescribedMotionConfig prescribed;
+  DofMask dofs;  // 2D default: x, z, ry
+  ContactConfig contact;
+  ShellConfig shell;
+};
+
+// Tension along the line toward the anchor; stretch d = |anchor - fairlead| - rest_length.
+// study: T = k1 d (d <= d1), k2 d (d > d1). bilinear: k1 d, then k1 d1 + k2 (d - d1).
+// linear: k1 d (k2, d1 unused, 0). d < 0: no tension unless two_sided.
+struct MooringConfig {
+  std::string name;
+  std::string body;
+  Vec3 anchor = Vec3::Zero();    // world
+  Vec3 fairlead = Vec3::Zero();  // on the body, in its shape coordinates
+  MooringLaw law = MooringLaw::Bilinear;
+  Real k1 = 0, k2 = 0, d1 = 0;   // N/m (per metre of depth in 2D), m
+  Real rest_length = 0;
+  Real damping = 0;  // N s/m along the line
+  bool two_sided = false;
+};
+
+// A hinge; angles are right-handed about `axis`. In 2D axis is (0, -1, 0) so
+// that angles are counter-clockwise in the x-z view, like angle_deg.
+struct JointConfig {
+  std::string name;
+  JointType type = JointType::Hinge;
+  std::string body;
+  std::string other = "ground";  // a body name or "ground"
+  Vec3 pivot = Vec3::Zero();     // world, at the start
+  Vec3 axis = Vec3(0, 1, 0);     // world, unit
+  Real stiffness = 0;            // N m/rad
+  Real damping = 0;              // N m s/rad
+  Real rest_angle_deg = 0;
+};
+
+struct CouplingConfig {
+  int interval_steps = 1;  // fluid steps per body advance (paper preset: 10)
+  ForceMethod force = ForceMethod::Pairwise;  // paper preset: pressure_integration
+  int body_substeps = 1;  // body-engine steps per coupling interval
+  BodyEngineKind engine = BodyEngineKind::Bullet;
+};
+
+struct CollisionsConfig {
+  bool enabled = true;
+};
+
+struct SceneConfig {
+  std::string name;  // default: the file name without extension
+  int dimension = 2;
+  Vec3 gravity = Vec3(0, 0, -9.81);
+  TimeConfig time;
+  FluidConfig fluid;
+  DomainConfig domain;
+  SchemeConfig scheme;
+  std::vector<ProbeConfig> probes;
+  OutputConfig output;
+  std::vector<BodyConfig> bodies;
+  std::vector<MooringConfig> moorings;
+  std::vector<JointConfig> joints;
+  CouplingConfig coupling;
+  CollisionsConfig collisions;
+
+  // Where it came from (not YAML keys): the file as given and the --set list.
+  std::string source_file;
+  std::vector<std::string> overrides;
+};
+
+// h = h_over_dp * dp.
+inline Real smoothing_length(const SceneConfig& s) { return s.scheme.h_over_dp * s.fluid.dp; }
+
+}  // namespace floatsph

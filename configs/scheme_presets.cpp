@@ -1,0 +1,53 @@
+#include "configs/scheme_presets.h"
+
+#include <cmath>
+
+namespace floatsph {
+
+SchemeConfig scheme_preset(Preset preset, int dimension) {
+  SchemeConfig s;
+  s.preset = preset;
+  s.boundary = BoundaryKind::Dbc;
+  s.cfl = 0.2;
+  s.shifting = false;
+  if (preset == Preset::Modern) {
+    s.kernel = KernelKind::WendlandC2;
+    s.h_over_dp = 1.5;
+    s.viscosity.model = ViscosityModel::Artificial;
+    s.viscosity.alpha = 0.01;
+    s.density_diffusion = {DensityDiffusionModel::Fourtakas, 0.1};
+    s.integrator = IntegratorKind::Symplectic;
+    s.xsph = {false, 0.5};
+    s.shepard_every = 0;
+    s.tensile_correction = {false, 0.2};
+  } else {
+    s.kernel = KernelKind::CubicSpline;
+    s.h_over_dp = 0.92 * std::sqrt(static_cast<Real>(dimension));
+    s.viscosity.model = ViscosityModel::Artificial;
+    s.viscosity.alpha = 0.1;
+    s.density_diffusion = {DensityDiffusionModel::None, 0.1};
+    s.integrator = IntegratorKind::PredictorCorrector;
+    s.xsph = {true, 0.5};
+    s.shepard_every = 30;
+    s.tensile_correction = {true, 0.2};
+  }
+  return s;
+}
+
+CouplingConfig coupling_preset(Preset preset) {
+  CouplingConfig c;
+  if (preset == Preset::Paper) {
+    c.interval_steps = 10;
+    c.force = ForceMethod::PressureIntegration;
+  } else {
+    c.interval_steps = 1;
+    c.force = ForceMethod::Pairwise;
+  }
+  return c;
+}
+
+ShellPlacement shell_placement_preset(Preset preset) {
+  return preset == Preset::Paper ? ShellPlacement::Lattice : ShellPlacement::Surface;
+}
+
+}  // namespace floatsph

@@ -1,0 +1,115 @@
+#include "coupling/benchmark.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "coupling/scene_builder.h"
+#include "sph/fluid_solver.h"
+
+namespace floatsph {
+
+SceneConfig dam_break_benchmark_scene(long n) {
+  SceneConfig s;
+  s.name = "dam_break_benchmark";
+  s.dimension = 2;
+  s.gravity = Vec3(0, 0, -9.81);
+  s.time.end = 1.0;
+  s.fluid.dp = std::sqrt(2.0 / static_cast<double>(n));
+  FluidBlock b;
+  b.min = Vec3(0, 0, 0);
+  b.max = Vec3(1, 0, 2);
+  s.fluid.blocks.push_back(b);
+  s.domain.tank.min = Vec3(0, 0, 0);
+  s.domain.tank.max = Vec3(4, 0, 3);
+  // The options named by the issue: Wendland, symplectic, artificial
+  // viscosity 0.02, Fourtakas diffusion 0.1, dynamic boundary, h = sqrt(2) dp.
+  s.scheme.kernel = KernelKind::WendlandC2;
+  s.scheme.integrator = IntegratorKind::Symplectic;
+  s.scheme.viscosity.model = ViscosityModel::Artificial;
+  s.scheme.viscosity.alpha = 0.02;
+  s.scheme.density_diffusion.model = DensityDiffusionModel::Fourtakas;
+  s.scheme.density_diffusion.delta = 0.1;
+  s.scheme.boundary = BoundaryKind::Dbc;
+  s.scheme.h_over_dp = std::sqrt(2.0);
+  s.scheme.cfl = 0.2;
+  return s;
+}
+
+namespace {
+
+std::vector<long> parse_list(const char* text) {
+  std::vector<long> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (*end != '\0' || v <= 0) return {};
+    out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_benchmark_cli(int argc, char** argv) {
+  std::vector<long> sizes{10000, 40000, 160000};
+  std::vector<long> threads{1, 2};
+  long steps_override = 0;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    if ((a == "--sizes" || a == "--threads" || a == "--steps") && !v) {
+      std::fprintf(stderr, "floatsph benchmark: %s needs a value\n", a.c_str());
+      return 2;
+    }
+    if (a == "--sizes") sizes = parse_list(v), ++i;
+    else if (a == "--threads") threads = parse_list(v), ++i;
+    else if (a == "--steps") steps_override = std::atol(v), ++i;
+    else {
+      std::fprintf(stderr, "floatsph benchmark: unknown option '%s'\n", a.c_str());
+      return 2;
+    }
+    if (sizes.empty() || threads.empty() || (a == "--steps" && steps_override <= 0)) {
+      std::fprintf(stderr, "floatsph benchmark: %s needs positive integers\n", a.c_str());
+      return 2;
+    }
+  }
+  std::printf("# 2D dam break (Koshizuka & Oka layout), Wendland C2, h = sqrt(2) dp, symplectic,\n"
+              "# artificial viscosity 0.02, Fourtakas diffusion 0.1, DBC; two force evaluations per step\n");
+  std::printf("%10s %10s %8s %6s %8s %10s %14s %8s %8s %8s\n", "fluid", "particles", "threads",
+              "steps", "wall_s", "sim_t_s", "part_steps/s", "nsearch", "forces", "update");
+  for (long n : sizes) {
+    const SceneConfig scene = dam_break_benchmark_scene(n);
+    for (long th : threads) {
+      omp_set_num_threads(static_cast<int>(th));
+      FluidSetup<2> setup = build_fluid<2>(scene);
+      FluidSolver<2> solver(setup.scheme, std::move(setup.particles));
+      const long steps = steps_override > 0 ? steps_override : std::max(20L, 8000000L / n);
+      solver.step(1.0);  // warm-up: first-touch allocations
+      const StepTimings before = solver.timings();
+      const double t0 = omp_get_wtime();
+      for (long k = 0; k < steps; ++k) solver.step(1.0);
+      const double wall = omp_get_wtime() - t0;
+      const StepTimings& tm = solver.timings();
+      const double ns = tm.neighbor_search - before.neighbor_search;
+      const double fo = tm.forces - before.forces;
+      const double up = wall - ns - fo;
+      const std::size_t total = solver.particles().size();
+      std::printf("%10zu %10zu %8ld %6ld %8.2f %10.4f %14.4g %7.1f%% %7.1f%% %7.1f%%\n",
+                  solver.particles().count(ParticleKind::Fluid), total, th, steps, wall,
+                  solver.time(), total * steps / wall, 100 * ns / wall, 100 * fo / wall,
+                  100 * up / wall);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+}  // namespace floatsph

@@ -1,0 +1,31 @@
+// What the simulation driver needs from the bodies in a scene: their shell
+// particles, shell placement at any stage time, the fluid wrench handed to
+// the body engine every coupling interval, and their rows in the outputs.
+#pragma once
+
+#include "sph/derivatives.h"
+#include "sph/io/csv_series.h"
+#include "sph/particle_set.h"
+
+namespace floatsph {
+
+template <int Dim>
+class BodyCoupling {
+ public:
+  virtual ~BodyCoupling() = default;
+  // Places every shell particle (position, velocity, acceleration, normal)
+  // from the bodies' poses extrapolated to time t within the interval.
+  virtual void place_shells(Real t, ParticleSet<Dim>& ps) = 0;
+  // After each fluid step: accumulates the fluid wrench and, at the end of
+  // a coupling interval, advances the body engine.
+  virtual void after_fluid_step(Real t, Real dt, const ParticleSet<Dim>& ps,
+                                const Derivatives<Dim>& d) = 0;
+  // Appends one row per body (and per mooring line) at time t.
+  virtual void record(Real t, CsvSeries& bodies, CsvSeries& moorings) const = 0;
+  virtual int body_count() const = 0;
+  virtual int mooring_count() const = 0;
+  // Seconds spent in the body engine and shell placement.
+  virtual double body_seconds() const = 0;
+};
+
+}  // namespace floatsph

@@ -1,0 +1,18 @@
+// Creates the body coupling of a scene (null when the scene has no bodies).
+#pragma once
+
+#include <memory>
+
+#include "configs/scene_config.h"
+#include "coupling/body_coupling.h"
+#include "coupling/scene_builder.h"
+
+namespace floatsph {
+
+// Adds the bodies' shell particles to setup.particles (removing fluid
+// particles inside a body or within its shell's reach) and returns the
+// coupling that moves them.
+template <int Dim>
+std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& scene, FluidSetup<Dim>& setup);
+
+}  // namespace floatsph

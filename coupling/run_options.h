@@ -1,0 +1,19 @@
+// Command-line choices of one run that are not part of the scene.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace floatsph {
+
+struct RunOptions {
+  std::filesystem::path scene_file;
+  std::vector<std::string> overrides;  // --set key.path=value
+  std::filesystem::path out_dir;       // --out (default out/<scene name>)
+  int threads = 0;                     // --threads (0: OpenMP default)
+  bool force = false;                  // --force: overwrite a non-empty output folder
+  bool quiet = false;                  // --quiet: no progress output
+};
+
+}  // namespace floatsph

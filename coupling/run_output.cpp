@@ -1,0 +1,68 @@
+#include "coupling/run_output.h"
+
+#include <cstdio>
+
+namespace floatsph {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& RunOutput::body_columns() {
+  static const std::vector<std::string> c{"t",  "body", "x",  "y",  "z",  "qw", "qx",
+                                          "qy", "qz",   "vx", "vy", "vz", "wx", "wy",
+                                          "wz", "fx",   "fy", "fz", "mx", "my", "mz"};
+  return c;
+}
+
+const std::vector<std::string>& RunOutput::mooring_columns() {
+  static const std::vector<std::string> c{"t", "line", "body", "tension", "stretch",
+                                          "fx", "fy",  "fz"};
+  return c;
+}
+
+static std::vector<std::string> with_time(std::vector<std::string> names) {
+  names.insert(names.begin(), "t");
+  return names;
+}
+
+RunOutput::RunOutput(fs::path dir, std::vector<std::string> probe_names, bool with_bodies,
+                     bool with_moorings, bool particles, VtuOptions vtu)
+    : dir_(std::move(dir)),
+      probes_(with_time(std::move(probe_names))),
+      bodies_(body_columns()),
+      moorings_(mooring_columns()),
+      with_bodies_(with_bodies),
+      with_moorings_(with_moorings),
+      particles_(particles),
+      vtu_(vtu) {
+  fs::create_directories(dir_);
+  if (particles_) {
+    fs::create_directories(dir_ / "particles");
+    pvd_ = std::make_unique<PvdCollection>(dir_ / "particles.pvd");
+  }
+}
+
+template <int Dim>
+void RunOutput::snapshot(double t, const ParticleSet<Dim>& ps) {
+  if (!particles_) return;
+  char name[64];
+  std::snprintf(name, sizeof name, "particles_%05d.vtu", snapshots_++);
+  VtuOptions o = vtu_;
+  o.time = t;
+  write_vtu<Dim>(dir_ / "particles" / name, ps, o);
+  pvd_->add(t, std::string("particles/") + name);
+}
+
+void RunOutput::flush() const {
+  probes_.flush(dir_ / "probes.csv");
+  if (with_bodies_) bodies_.flush(dir_ / "bodies.csv");
+  if (with_moorings_) moorings_.flush(dir_ / "moorings.csv");
+}
+
+void RunOutput::write_summary(const JsonObject& summary) const {
+  summary.write(dir_ / "summary.json");
+}
+
+template void RunOutput::snapshot<2>(double, const ParticleSet<2>&);
+template void RunOutput::snapshot<3>(double, const ParticleSet<3>&);
+
+}  // namespace floatsph

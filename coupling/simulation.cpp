@@ -1,0 +1,280 @@
+#include "coupling/simulation.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "configs/config_error.h"
+#include "configs/scene_loader.h"
+#include "configs/scene_writer.h"
+#include "coupling/body_coupling_factory.h"
+#include "coupling/progress_reporter.h"
+
+namespace floatsph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+VtuOptions vtu_options_from(const OutputConfig& o) {
+  VtuOptions v;
+  auto has = [&](const char* f) {
+    for (const auto& x : o.fields)
+      if (x == f) return true;
+    return false;
+  };
+  v.velocity = has("velocity");
+  v.pressure = has("pressure");
+  v.density = has("density");
+  v.mass = has("mass");
+  v.kind = has("kind");
+  v.body = has("body");
+  v.id = has("id");
+  return v;
+}
+
+std::vector<std::string> probe_names(const SceneConfig& s) {
+  std::vector<std::string> n;
+  for (const auto& p : s.probes) n.push_back(p.name);
+  return n;
+}
+
+}  // namespace
+
+template <int Dim>
+Simulation<Dim>::Simulation(const SceneConfig& scene, const RunOptions& options)
+    : scene_(scene), options_(options) {
+  FluidSetup<Dim> setup = build_fluid<Dim>(scene_);
+  bodies_ = make_body_coupling<Dim>(scene_, setup);
+  probes_ = std::move(setup.probes);
+  solver_ = std::make_unique<FluidSolver<Dim>>(setup.scheme, std::move(setup.particles));
+  solver_->set_bounds(setup.bounds_lo, setup.bounds_hi);
+  if (bodies_) {
+    BodyCoupling<Dim>* b = bodies_.get();
+    solver_->set_boundary_motion([b](Real t, ParticleSet<Dim>& ps) { b->place_shells(t, ps); });
+    b->place_shells(0.0, solver_->particles());
+  }
+  if (solver_->particles().count(ParticleKind::Fluid) == 0)
+    throw ConfigError(scene_.source_file, 0, "fluid.blocks", "no fluid particles: the blocks hold no lattice node");
+  threads_ = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+}
+
+template <int Dim>
+Simulation<Dim>::~Simulation() = default;
+
+template <int Dim>
+std::size_t Simulation<Dim>::memory_estimate() const {
+  // Particle fields, the saved integrator state, derivatives and grid.
+  const std::size_t per = sizeof(Vec<Dim>) * 9 + sizeof(Real) * 8 + 16;
+  return solver_->particles().size() * per;
+}
+
+template <int Dim>
+void Simulation<Dim>::record(Real t) {
+  solver_->rebuild_grid();
+  std::vector<double> row{t};
+  for (const auto& p : probes_) row.push_back(p->measure(solver_->particles(), solver_->grid()));
+  output_->probes().add_row(row);
+  if (bodies_) bodies_->record(t, output_->bodies(), output_->moorings());
+}
+
+template <int Dim>
+JsonObject Simulation<Dim>::summary(const RunResult& r, const std::string& status) const {
+  const auto& ps = solver_->particles();
+  const auto& o = solver_->options();
+  const auto& tm = solver_->timings();
+  JsonObject particles;
+  particles.set("fluid", ps.count(ParticleKind::Fluid))
+      .set("wall", ps.count(ParticleKind::Wall))
+      .set("body", ps.count(ParticleKind::Body));
+  JsonObject timings;
+  timings.set("neighbor_search", tm.neighbor_search)
+      .set("forces", tm.forces)
+      .set("update", tm.update)
+      .set("boundary_motion", tm.boundary_motion)
+      .set("bodies", bodies_ ? bodies_->body_seconds() : 0.0);
+  JsonObject s;
+  s.set("status", status)
+      .set("message", r.message)
+      .set("dimension", Dim)
+      .set("particles", particles)
+      .set("steps", r.steps)
+      .set("sim_time", r.sim_time)
+      .set("wall_seconds", r.wall_seconds)
+      .set("particle_steps_per_second", r.particle_steps_per_second)
+      .set("threads", threads_)
+      .set("dp", o.dp)
+      .set("h", o.h)
+      .set("sound_speed", o.c0)
+      .set("timings", timings)
+      .set("scene", RawJson{scene_to_json(scene_)});
+  return s;
+}
+
+template <int Dim>
+RunResult Simulation<Dim>::run() {
+  if (options_.threads > 0) omp_set_num_threads(options_.threads);
+  output_ = std::make_unique<RunOutput>(options_.out_dir, probe_names(scene_), bodies_ != nullptr,
+                                        bodies_ && bodies_->mooring_count() > 0,
+                                        scene_.output.particles,
+                                        vtu_options_from(scene_.output));
+  RunResult r;
+  const auto& tc = scene_.time;
+  const double wall0 = omp_get_wtime();
+  const std::size_t n = solver_->particles().size();
+  ProgressReporter progress(tc.end, options_.quiet);
+  Real next_probe = tc.probe_interval, next_output = tc.output_interval;
+  record(0.0);
+  output_->snapshot<Dim>(0.0, solver_->particles());
+  output_->flush();
+  std::string fault;
+  while (solver_->time() < tc.end * (1.0 - 1e-12)) {
+    const Real cap = std::min(tc.end - solver_->time(), tc.dt_max > 0 ? tc.dt_max : 1e30);
+    const Real dt = solver_->step(cap);
+    if (bodies_) bodies_->after_fluid_step(solver_->time(), dt, solver_->particles(), solver_->derivatives());
+    const Real t = solver_->time();
+    const bool last = t >= tc.end * (1.0 - 1e-12);
+    if (dt < tc.dt_min && !last) {
+      char m[256];
+      std::snprintf(m, sizeof m, "unstable at t = %.6g s (step %ld): the time step fell to %.3g s, below time.dt_min = %.3g s",
+                    t, solver_->steps(), dt, tc.dt_min);
+      fault = m;
+    }
+    if (fault.empty() && (solver_->steps() % 10 == 0 || last || t >= next_output)) {
+      if (auto f = solver_->check_health()) fault = f->message;
+    }
+    if (tc.max_steps > 0 && solver_->steps() >= tc.max_steps && fault.empty()) {
+      r.message = "stopped at time.max_steps";
+      break;
+    }
+    if (!fault.empty()) break;
+    if (t >= next_probe - 1e-12 || last) {
+      record(t);
+      while (next_probe <= t + 1e-12) next_probe += tc.probe_interval;
+    }
+    if (t >= next_output - 1e-12 || last) {
+      output_->snapshot<Dim>(t, solver_->particles());
+      output_->flush();
+      while (next_output <= t + 1e-12) next_output += tc.output_interval;
+    }
+    const double wall = omp_get_wtime() - wall0;
+    progress.update(t, solver_->steps(), dt, wall > 0 ? n * solver_->steps() / wall : 0.0);
+  }
+  progress.finish();
+  r.steps = solver_->steps();
+  r.sim_time = solver_->time();
+  r.wall_seconds = omp_get_wtime() - wall0;
+  r.particle_steps_per_second = r.wall_seconds > 0 ? n * r.steps / r.wall_seconds : 0.0;
+  if (!fault.empty()) {
+    r.exit_code = 1;
+    r.message = fault;
+    // Keep what was written, and the state at the failure for diagnosis.
+    output_->snapshot<Dim>(solver_->time(), solver_->particles());
+  }
+  output_->flush();
+  output_->write_summary(summary(r, fault.empty() ? "ok" : "error"));
+  return r;
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+namespace {
+
+bool non_empty_dir(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec) && !fs::is_empty(p, ec);
+}
+
+template <int Dim>
+int run_dim(const SceneConfig& scene, RunOptions options) {
+  Simulation<Dim> sim(scene, options);
+  const auto& ps = sim.solver().particles();
+  if (!options.quiet)
+    std::fprintf(stderr, "floatsph: %s, %dD, %zu fluid + %zu wall + %zu body particles, dp = %g m, h = %g m, c0 = %g m/s -> %s\n",
+                 scene.name.c_str(), Dim, ps.count(ParticleKind::Fluid), ps.count(ParticleKind::Wall),
+                 ps.count(ParticleKind::Body), sim.solver().options().dp, sim.solver().options().h,
+                 sim.solver().options().c0, options.out_dir.c_str());
+  RunResult r = sim.run();
+  const auto& tm = sim.solver().timings();
+  const double total = tm.neighbor_search + tm.forces + tm.update + tm.boundary_motion;
+  std::printf("%s: %s\n", scene.name.c_str(), r.exit_code == 0 ? "finished" : "FAILED");
+  if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
+  std::printf("  simulated %.6g s in %ld steps, %.2f s wall, %.3g particle-steps/s on %d threads\n",
+              r.sim_time, r.steps, r.wall_seconds, r.particle_steps_per_second,
+              options.threads > 0 ? options.threads : omp_get_max_threads());
+  if (total > 0)
+    std::printf("  time split: neighbour search %.0f%%, forces %.0f%%, update %.0f%%, body shells %.0f%%, other %.1f s\n",
+                100 * tm.neighbor_search / total, 100 * tm.forces / total, 100 * tm.update / total,
+                100 * tm.boundary_motion / total, std::max(0.0, r.wall_seconds - total));
+  std::printf("  outputs in %s\n", options.out_dir.c_str());
+  return r.exit_code;
+}
+
+template <int Dim>
+int check_dim(const SceneConfig& scene, const RunOptions& options) {
+  Simulation<Dim> sim(scene, options);
+  auto& s = sim.solver();
+  const Real dt = estimated_first_dt(scene);
+  std::printf("%s: %dD scene is valid\n", scene.name.c_str(), Dim);
+  std::printf("  particles: %zu fluid, %zu wall, %zu body (%zu in all)\n", sim.count(ParticleKind::Fluid),
+              sim.count(ParticleKind::Wall), sim.count(ParticleKind::Body), s.particles().size());
+  std::printf("  dp = %g m, h = %g m, sound speed c0 = %g m/s\n", s.options().dp, s.options().h, s.options().c0);
+  std::printf("  estimated dt = %.3g s, about %.3g steps to t = %g s\n", dt, scene.time.end / dt, scene.time.end);
+  std::printf("  estimated memory: %.1f MiB\n", sim.memory_estimate() / 1048576.0);
+  if (dt < scene.time.dt_min) {
+    std::fprintf(stderr, "%s: time.dt_min: the estimated time step %.3g s is below time.dt_min = %.3g s\n",
+                 scene.source_file.c_str(), dt, scene.time.dt_min);
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int run_scene(const RunOptions& options_in) {
+  RunOptions options = options_in;
+  SceneConfig scene;
+  try {
+    scene = load_scene(options.scene_file.string(), options.overrides);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "floatsph: %s\n", e.what());
+    return 2;
+  }
+  if (options.out_dir.empty()) options.out_dir = fs::path("out") / scene.name;
+  if (non_empty_dir(options.out_dir) && !options.force) {
+    std::fprintf(stderr, "floatsph: the output folder %s exists and is not empty; use --force to overwrite it\n",
+                 options.out_dir.c_str());
+    return 2;
+  }
+  try {
+    // The estimated first step must not fall below dt_min either.
+    if (estimated_first_dt(scene) < scene.time.dt_min) {
+      std::fprintf(stderr, "floatsph: %s: time.dt_min: the estimated time step %.3g s is below time.dt_min = %.3g s\n",
+                   scene.source_file.c_str(), estimated_first_dt(scene), scene.time.dt_min);
+      return 2;
+    }
+    if (options.force && fs::exists(options.out_dir)) fs::remove_all(options.out_dir);
+    return scene.dimension == 2 ? run_dim<2>(scene, options) : run_dim<3>(scene, options);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "floatsph: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "floatsph: error: %s\n", e.what());
+    return 1;
+  }
+}
+
+int check_scene(const RunOptions& options) {
+  try {
+    SceneConfig scene = load_scene(options.scene_file.string(), options.overrides);
+    return scene.dimension == 2 ? check_dim<2>(scene, options) : check_dim<3>(scene, options);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "floatsph: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace floatsph

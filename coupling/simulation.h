@@ -1,0 +1,59 @@
+// The driver of one run: owns the fluid solver, the bodies and the outputs,
+// and advances them to the end time.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "configs/scene_config.h"
+#include "coupling/body_coupling.h"
+#include "coupling/run_options.h"
+#include "coupling/run_output.h"
+#include "coupling/scene_builder.h"
+#include "sph/fluid_solver.h"
+
+namespace floatsph {
+
+struct RunResult {
+  int exit_code = 0;  // 0 ok, 1 the run failed (unstable), 2 bad input
+  std::string message;
+  long steps = 0;
+  double sim_time = 0.0;
+  double wall_seconds = 0.0;
+  double particle_steps_per_second = 0.0;
+};
+
+template <int Dim>
+class Simulation {
+ public:
+  // Builds particles, bodies and probes. Throws ConfigError on a bad scene.
+  Simulation(const SceneConfig& scene, const RunOptions& options);
+  ~Simulation();
+
+  // Runs to the end time writing every output; never throws for a run that
+  // goes unstable (exit code 1, message says when and where).
+  RunResult run();
+
+  FluidSolver<Dim>& solver() { return *solver_; }
+  std::size_t count(ParticleKind k) const { return solver_->particles().count(k); }
+  // Memory estimate of the particle data, bytes.
+  std::size_t memory_estimate() const;
+
+ private:
+  void record(Real t);
+  JsonObject summary(const RunResult& r, const std::string& status) const;
+
+  SceneConfig scene_;
+  RunOptions options_;
+  std::unique_ptr<FluidSolver<Dim>> solver_;
+  std::vector<std::unique_ptr<Probe<Dim>>> probes_;
+  std::unique_ptr<BodyCoupling<Dim>> bodies_;
+  std::unique_ptr<RunOutput> output_;
+  int threads_ = 1;
+};
+
+// Entry points of the command-line program; each returns the exit code.
+int run_scene(const RunOptions& options);
+int check_scene(const RunOptions& options);
+
+}  // namespace floatsph

@@ -1,0 +1,47 @@
+// Density diffusion policies for the continuity equation, applied to
+// fluid-fluid pairs: delta h c0 sum_b psi_ab . grad_a W_ab V_b.
+#pragma once
+
+#include "sph/real.h"
+#include "sph/viscosity.h"
+
+namespace floatsph {
+
+struct NoDiffusion {
+  static constexpr const char* name = "none";
+  template <int Dim>
+  Real rate(const PairGeometry<Dim>&, Real, const Vec<Dim>&) const { return 0.0; }
+};
+
+// Molteni & Colagrossi (2009): psi_ab = 2 (rho_a - rho_b) r_ab / (r^2 + eta^2)... with the sign
+// chosen so that a denser neighbour raises rho_a (r_ab . grad_a W_ab < 0).
+struct MolteniDiffusion {
+  static constexpr const char* name = "molteni";
+  Real coeff = 0.0;  // 2 delta h c0
+  Real eta2 = 0.0;
+  template <int Dim>
+  Real rate(const PairGeometry<Dim>& g, Real m_b, const Vec<Dim>&) const {
+    return coeff * (g.rho_a - g.rho_b) * g.r2 * g.F / (g.r2 + eta2) * (m_b / g.rho_b);
+  }
+};
+
+// Fourtakas et al. (2019), Comput. Fluids 190:346: diffuse only the dynamic
+// density, rho minus its hydrostatic part. rho^H_a - rho^H_b follows from the
+// Tait law with p^H_a - p^H_b = rho0 g . r_ab, expanded to second order in
+// x = rho0 g.r_ab / B (|x| ~ 1e-4 over a kernel support), avoiding a pow per pair.
+struct FourtakasDiffusion {
+  static constexpr const char* name = "fourtakas";
+  Real coeff = 0.0;  // 2 delta h c0
+  Real eta2 = 0.0;
+  Real rho0 = 1000.0;
+  Real rho0_over_B = 0.0;
+  Real inv_gamma = 1.0 / 7.0;
+  template <int Dim>
+  Real rate(const PairGeometry<Dim>& g, Real m_b, const Vec<Dim>& gravity) const {
+    const Real x = rho0_over_B * gravity.dot(g.r);
+    const Real hydro = rho0 * x * inv_gamma * (1.0 + 0.5 * (inv_gamma - 1.0) * x);
+    return coeff * (g.rho_a - g.rho_b - hydro) * g.r2 * g.F / (g.r2 + eta2) * (m_b / g.rho_b);
+  }
+};
+
+}  // namespace floatsph

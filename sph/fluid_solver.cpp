@@ -1,0 +1,114 @@
+#include "sph/fluid_solver.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "sph/kernels.h"
+#include "sph/shepard_filter.h"
+
+namespace floatsph {
+
+template <int Dim>
+FluidSolver<Dim>::FluidSolver(const SchemeOptions<Dim>& options, ParticleSet<Dim> particles)
+    : opt_(options), ps_(std::move(particles)), grid_(2.0 * options.h) {
+  forces_ = make_force_model(opt_);
+  IntegratorSettings s;
+  s.boundary_density = opt_.boundary == BoundaryType::Dbc;
+  s.rho0 = opt_.rho0;
+  integrator_ = make_integrator<Dim>(opt_.integrator, s);
+  rebuild_grid();
+}
+
+template <int Dim>
+void FluidSolver<Dim>::rebuild_grid() {
+  const double t0 = omp_get_wtime();
+  grid_.build(ps_.position);
+  timings_.neighbor_search += omp_get_wtime() - t0;
+}
+
+template <int Dim>
+void FluidSolver<Dim>::evaluate(Real t) {
+  double t0 = omp_get_wtime();
+  if (motion_) motion_(t, ps_);
+  double t1 = omp_get_wtime();
+  timings_.boundary_motion += t1 - t0;
+  grid_.build(ps_.position);
+  double t2 = omp_get_wtime();
+  timings_.neighbor_search += t2 - t1;
+  forces_->compute(ps_, grid_, d_);
+  timings_.forces += omp_get_wtime() - t2;
+}
+
+template <int Dim>
+Real FluidSolver<Dim>::stable_dt() const {
+  // Monaghan & Kos (1999) limits as in SPHysics: force and CFL/viscous.
+  const Real h = opt_.h;
+  Real dt_f = d_.max_acceleration > 0.0 ? std::sqrt(h / d_.max_acceleration) : 1e30;
+  Real dt_cv = h / (opt_.c0 + d_.max_mu);
+  Real dt = std::min(dt_f, dt_cv);
+  if (opt_.viscosity == ViscosityType::Laminar || opt_.viscosity == ViscosityType::LaminarSps)
+    dt = std::min(dt, 0.125 * h * h / opt_.nu / opt_.cfl);
+  return opt_.cfl * dt;
+}
+
+template <int Dim>
+Real FluidSolver<Dim>::step(Real dt_cap) {
+  if (steps_ % kReorderEvery == 0) {
+    const double t0 = omp_get_wtime();
+    grid_.build(ps_.position);
+    ps_.permute(grid_.sorted_order());
+    timings_.neighbor_search += omp_get_wtime() - t0;
+  }
+  const double t_start = omp_get_wtime();
+  const double before = timings_.forces + timings_.neighbor_search + timings_.boundary_motion;
+  Real dt = integrator_->step(
+      ps_, d_, t_, [this](Real t) { evaluate(t); },
+      [&]() { return std::min(stable_dt(), dt_cap); });
+  t_ += dt;
+  last_dt_ = dt;
+  ++steps_;
+  if (opt_.shepard_every > 0 && steps_ % opt_.shepard_every == 0) {
+    rebuild_grid();
+    if (opt_.kernel == KernelType::CubicSpline)
+      apply_shepard_filter(ps_, grid_, CubicSpline<Dim>(opt_.h));
+    else
+      apply_shepard_filter(ps_, grid_, WendlandC2<Dim>(opt_.h));
+  }
+  if (motion_) motion_(t_, ps_);
+  const double after = timings_.forces + timings_.neighbor_search + timings_.boundary_motion;
+  timings_.update += (omp_get_wtime() - t_start) - (after - before);
+  return dt;
+}
+
+template <int Dim>
+std::optional<Fault> FluidSolver<Dim>::check_health() const {
+  const int n = static_cast<int>(ps_.size());
+  int bad = -1;
+  const char* what = "";
+  for (int i = 0; i < n && bad < 0; ++i) {
+    if (ps_.kind[i] != ParticleKind::Fluid) continue;
+    const Real rho = ps_.density[i];
+    if (!ps_.position[i].allFinite() || !ps_.velocity[i].allFinite() || !std::isfinite(rho)) {
+      bad = i, what = "a non-finite position, velocity or density";
+    } else if (rho < 0.5 * opt_.rho0 || rho > 2.0 * opt_.rho0) {
+      bad = i, what = "a density out of the range [0.5, 2] rho0";
+    } else if ((ps_.position[i].array() < lo_.array()).any() ||
+               (ps_.position[i].array() > hi_.array()).any()) {
+      bad = i, what = "a particle that escaped the domain";
+    }
+  }
+  if (bad < 0) return std::nullopt;
+  std::ostringstream m;
+  m << "unstable at t = " << t_ << " s (step " << steps_ << ", dt = " << last_dt_
+    << " s): fluid particle " << ps_.id[bad] << " has " << what << " at position ["
+    << to_world3<Dim>(ps_.position[bad]).transpose() << "] (x y z), velocity |v| = "
+    << ps_.velocity[bad].norm() << " m/s, density " << ps_.density[bad] << " kg/m3";
+  return Fault{m.str()};
+}
+
+template class FluidSolver<2>;
+template class FluidSolver<3>;
+
+}  // namespace floatsph

@@ -1,0 +1,84 @@
+// The fluid side of a run: particles, neighbour grid, force model and time
+// integrator, advanced one variable time step at a time.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "sph/derivatives.h"
+#include "sph/force_model.h"
+#include "sph/integrator.h"
+#include "sph/neighbor_grid.h"
+#include "sph/particle_set.h"
+#include "sph/scheme_options.h"
+
+namespace floatsph {
+
+// Wall-clock seconds spent in each part of the step.
+struct StepTimings {
+  double neighbor_search = 0.0;
+  double forces = 0.0;
+  double update = 0.0;
+  double boundary_motion = 0.0;
+};
+
+// Where and when a run went wrong.
+struct Fault {
+  std::string message;
+};
+
+template <int Dim>
+class FluidSolver {
+ public:
+  // Called before each force evaluation with the stage time: moves body shells.
+  using BoundaryMotion = std::function<void(Real t, ParticleSet<Dim>&)>;
+
+  FluidSolver(const SchemeOptions<Dim>& options, ParticleSet<Dim> particles);
+
+  ParticleSet<Dim>& particles() { return ps_; }
+  const ParticleSet<Dim>& particles() const { return ps_; }
+  const SchemeOptions<Dim>& options() const { return opt_; }
+  const Derivatives<Dim>& derivatives() const { return d_; }
+  const NeighborGrid<Dim>& grid() const { return grid_; }
+  const StepTimings& timings() const { return timings_; }
+  Real time() const { return t_; }
+  long steps() const { return steps_; }
+  Real last_dt() const { return last_dt_; }
+
+  void set_boundary_motion(BoundaryMotion motion) { motion_ = std::move(motion); }
+  // Particles outside [lo, hi] count as escaped (a fault).
+  void set_bounds(const Vec<Dim>& lo, const Vec<Dim>& hi) { lo_ = lo, hi_ = hi; }
+
+  // Time step from the CFL, force and viscous limits of the current derivatives.
+  Real stable_dt() const;
+  // Estimated first time step (before any force is known): CFL h / c0.
+  Real initial_dt() const { return opt_.cfl * opt_.h / opt_.c0; }
+
+  // One time step; dt_cap limits it (output times, end time). Returns dt.
+  Real step(Real dt_cap);
+  // NaN, density out of range or escaped particles; empty when healthy.
+  std::optional<Fault> check_health() const;
+
+  // Rebuilds the grid on the current positions (for probes after a step).
+  void rebuild_grid();
+
+ private:
+  void evaluate(Real t);
+
+  SchemeOptions<Dim> opt_;
+  ParticleSet<Dim> ps_;
+  NeighborGrid<Dim> grid_;
+  std::unique_ptr<ForceModel<Dim>> forces_;
+  std::unique_ptr<Integrator<Dim>> integrator_;
+  Derivatives<Dim> d_;
+  BoundaryMotion motion_;
+  StepTimings timings_;
+  Vec<Dim> lo_ = Vec<Dim>::Constant(-1e30), hi_ = Vec<Dim>::Constant(1e30);
+  Real t_ = 0.0, last_dt_ = 0.0;
+  long steps_ = 0;
+  static constexpr int kReorderEvery = 20;
+};
+
+}  // namespace floatsph

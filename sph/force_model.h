@@ -1,0 +1,29 @@
+// The type-erased interface to one force evaluation, and the factory that
+// turns the run-time scheme choice into one concrete template instantiation.
+#pragma once
+
+#include <memory>
+
+#include "sph/derivatives.h"
+#include "sph/neighbor_grid.h"
+#include "sph/particle_set.h"
+#include "sph/scheme_options.h"
+
+namespace floatsph {
+
+template <int Dim>
+class ForceModel {
+ public:
+  virtual ~ForceModel() = default;
+  // Computes pressures (equation of state and boundary treatment), then the
+  // accelerations and density rates of every particle, and the fluid force
+  // on every body-shell particle. `grid` must be built on ps.position.
+  virtual void compute(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
+                       Derivatives<Dim>& out) = 0;
+  virtual const char* description() const = 0;
+};
+
+template <int Dim>
+std::unique_ptr<ForceModel<Dim>> make_force_model(const SchemeOptions<Dim>& options);
+
+}  // namespace floatsph

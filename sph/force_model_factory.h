@@ -1,0 +1,58 @@
+// Turns SchemeOptions into one FluidForces instantiation. Each kernel and
+// dimension is instantiated in its own .cpp file so the build spreads over
+// cores; make_force_model (force_model.cpp) only switches on the kernel.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+
+#include "sph/fluid_forces.h"
+
+namespace floatsph {
+
+template <int Dim, class Kernel>
+std::unique_ptr<ForceModel<Dim>> make_force_model_for_kernel(const SchemeOptions<Dim>& o);
+
+template <int Dim, class Kernel, class Visc>
+std::unique_ptr<ForceModel<Dim>> with_diffusion(const SchemeOptions<Dim>& o, Visc visc) {
+  const Real eta2 = 0.01 * o.h * o.h;
+  const Real coeff = 2.0 * o.delta * o.h * o.c0;
+  switch (o.diffusion) {
+    case DiffusionType::None:
+      return std::make_unique<FluidForces<Dim, Kernel, Visc, NoDiffusion>>(o, visc, NoDiffusion{});
+    case DiffusionType::Molteni:
+      return std::make_unique<FluidForces<Dim, Kernel, Visc, MolteniDiffusion>>(
+          o, visc, MolteniDiffusion{coeff, eta2});
+    case DiffusionType::Fourtakas: {
+      FourtakasDiffusion d;
+      d.coeff = coeff;
+      d.eta2 = eta2;
+      d.rho0 = o.rho0;
+      d.rho0_over_B = o.gamma / (o.c0 * o.c0);  // rho0 / B with B = c0^2 rho0 / gamma
+      d.inv_gamma = 1.0 / o.gamma;
+      return std::make_unique<FluidForces<Dim, Kernel, Visc, FourtakasDiffusion>>(o, visc, d);
+    }
+  }
+  throw std::logic_error("unknown density diffusion model");
+}
+
+template <int Dim, class Kernel>
+std::unique_ptr<ForceModel<Dim>> make_force_model_for_kernel(const SchemeOptions<Dim>& o) {
+  const Real eta2 = 0.01 * o.h * o.h;
+  switch (o.viscosity) {
+    case ViscosityType::None:
+      return with_diffusion<Dim, Kernel>(o, NoViscosity{});
+    case ViscosityType::Artificial:
+      return with_diffusion<Dim, Kernel>(o, ArtificialViscosity{o.alpha * o.c0 * o.h, eta2});
+    case ViscosityType::Laminar:
+      return with_diffusion<Dim, Kernel>(o, LaminarViscosity{4.0 * o.nu, eta2});
+    case ViscosityType::LaminarSps: {
+      LaminarSpsViscosityT<Dim> v;
+      v.laminar = LaminarViscosity{4.0 * o.nu, eta2};
+      return with_diffusion<Dim, Kernel>(o, v);
+    }
+  }
+  throw std::logic_error("unknown viscosity model");
+}
+
+}  // namespace floatsph

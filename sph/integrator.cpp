@@ -1,0 +1,156 @@
+#include "sph/integrator.h"
+
+#include <algorithm>
+
+namespace floatsph {
+namespace {
+
+template <int Dim>
+struct SavedState {
+  std::vector<Vec<Dim>> x, v;
+  std::vector<Real> rho;
+  void save(const ParticleSet<Dim>& ps) {
+    x = ps.position;
+    v = ps.velocity;
+    rho = ps.density;
+  }
+};
+
+template <int Dim>
+Vec<Dim> drift_velocity(const ParticleSet<Dim>& ps, const Derivatives<Dim>& d, int i) {
+  return d.xsph.empty() ? ps.velocity[i] : Vec<Dim>(ps.velocity[i] + d.xsph[i]);
+}
+
+// Symplectic position Verlet (Leimkuhler et al. 1996) as in DualSPHysics
+// (Dominguez et al. 2022): half-step predictor, forces at the half step,
+// corrector with rho^{n+1} = rho^n (2 - eps)/(2 + eps), eps = -(drho/rho)^{n+1/2} dt.
+template <int Dim>
+class Symplectic final : public Integrator<Dim> {
+ public:
+  explicit Symplectic(IntegratorSettings s) : s_(s) {}
+  Real step(ParticleSet<Dim>& ps, Derivatives<Dim>& d, Real t, const typename Integrator<Dim>::Evaluate& evaluate,
+            const typename Integrator<Dim>::ChooseDt& choose_dt) override {
+    evaluate(t);
+    const Real dt = choose_dt();
+    const Real h = 0.5 * dt;
+    saved_.save(ps);
+    const int n = static_cast<int>(ps.size());
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      if (ps.kind[i] == ParticleKind::Fluid) {
+        ps.position[i] += h * drift_velocity(ps, d, i);
+        ps.velocity[i] += h * d.acceleration[i];
+        ps.density[i] += h * d.density_rate[i];
+      } else if (s_.boundary_density) {
+        ps.density[i] = std::max(ps.density[i] + h * d.density_rate[i], s_.rho0);
+      }
+    }
+    evaluate(t + h);
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const bool fluid = ps.kind[i] == ParticleKind::Fluid;
+      if (fluid || s_.boundary_density) {
+        const Real eps = -d.density_rate[i] / ps.density[i] * dt;
+        ps.density[i] = saved_.rho[i] * (2.0 - eps) / (2.0 + eps);
+        if (!fluid) ps.density[i] = std::max(ps.density[i], s_.rho0);
+      }
+      if (fluid) {
+        ps.velocity[i] = saved_.v[i] + dt * d.acceleration[i];
+        const Vec<Dim> drift =
+            d.xsph.empty() ? ps.velocity[i] : Vec<Dim>(ps.velocity[i] + d.xsph[i]);
+        ps.position[i] += h * drift;
+      }
+    }
+    return dt;
+  }
+
+ private:
+  IntegratorSettings s_;
+  SavedState<Dim> saved_;
+};
+
+// Predictor-corrector of Monaghan (1989) as in SPHysics: predict to the half
+// step with the derivatives at n, correct with those at n+1/2, extrapolate
+// to n+1 with phi^{n+1} = 2 phi^{n+1/2} - phi^n.
+template <int Dim>
+class PredictorCorrector final : public Integrator<Dim> {
+ public:
+  explicit PredictorCorrector(IntegratorSettings s) : s_(s) {}
+  Real step(ParticleSet<Dim>& ps, Derivatives<Dim>& d, Real t, const typename Integrator<Dim>::Evaluate& evaluate,
+            const typename Integrator<Dim>::ChooseDt& choose_dt) override {
+    evaluate(t);
+    const Real dt = choose_dt();
+    const Real h = 0.5 * dt;
+    saved_.save(ps);
+    half_update(ps, d, h);
+    evaluate(t + h);
+    // Correct from the saved state with the half-step derivatives.
+    const int n = static_cast<int>(ps.size());
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      ps.position[i] = saved_.x[i];
+      ps.velocity[i] = saved_.v[i];
+      ps.density[i] = saved_.rho[i];
+    }
+    // half_update uses the velocity at the half step for the drift, so take it first.
+    half_update_corrector(ps, d, h);
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const bool fluid = ps.kind[i] == ParticleKind::Fluid;
+      if (fluid) {
+        ps.position[i] = 2.0 * ps.position[i] - saved_.x[i];
+        ps.velocity[i] = 2.0 * ps.velocity[i] - saved_.v[i];
+      }
+      if (fluid || s_.boundary_density) {
+        ps.density[i] = 2.0 * ps.density[i] - saved_.rho[i];
+        if (!fluid) ps.density[i] = std::max(ps.density[i], s_.rho0);
+      }
+    }
+    return dt;
+  }
+
+ private:
+  void half_update(ParticleSet<Dim>& ps, const Derivatives<Dim>& d, Real h) {
+    const int n = static_cast<int>(ps.size());
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      if (ps.kind[i] == ParticleKind::Fluid) {
+        ps.position[i] += h * drift_velocity(ps, d, i);
+        ps.velocity[i] += h * d.acceleration[i];
+        ps.density[i] += h * d.density_rate[i];
+      } else if (s_.boundary_density) {
+        ps.density[i] = std::max(ps.density[i] + h * d.density_rate[i], s_.rho0);
+      }
+    }
+  }
+  // Corrector: v^{1/2} = v^n + h a^{1/2}, x^{1/2} = x^n + h (v^{1/2} + xsph^{1/2}).
+  void half_update_corrector(ParticleSet<Dim>& ps, const Derivatives<Dim>& d, Real h) {
+    const int n = static_cast<int>(ps.size());
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      if (ps.kind[i] == ParticleKind::Fluid) {
+        ps.velocity[i] += h * d.acceleration[i];
+        ps.position[i] += h * drift_velocity(ps, d, i);
+        ps.density[i] += h * d.density_rate[i];
+      } else if (s_.boundary_density) {
+        ps.density[i] += h * d.density_rate[i];
+      }
+    }
+  }
+
+  IntegratorSettings s_;
+  SavedState<Dim> saved_;
+};
+
+}  // namespace
+
+template <int Dim>
+std::unique_ptr<Integrator<Dim>> make_integrator(IntegratorType type, IntegratorSettings s) {
+  if (type == IntegratorType::Symplectic) return std::make_unique<Symplectic<Dim>>(s);
+  return std::make_unique<PredictorCorrector<Dim>>(s);
+}
+
+template std::unique_ptr<Integrator<2>> make_integrator<2>(IntegratorType, IntegratorSettings);
+template std::unique_ptr<Integrator<3>> make_integrator<3>(IntegratorType, IntegratorSettings);
+
+}  // namespace floatsph

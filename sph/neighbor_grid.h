@@ -1,0 +1,115 @@
+// Cell-linked neighbour search. It never owns particle data: build() takes
+// the positions, bins them into cells of the kernel support size with a
+// counting sort, and for_each_neighbor() visits every point within the
+// support radius of a given point. Cells along x are contiguous in the
+// sorted order, so each row of neighbouring cells is one contiguous range.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "sph/real.h"
+
+namespace floatsph {
+
+template <int Dim>
+class NeighborGrid {
+ public:
+  explicit NeighborGrid(Real radius = 1.0) { set_radius(radius); }
+
+  void set_radius(Real radius) {
+    radius_ = radius;
+    radius2_ = radius * radius;
+    inv_cell_ = 1.0 / radius;
+  }
+  Real radius() const { return radius_; }
+
+  void build(const std::vector<Vec<Dim>>& x) {
+    const std::size_t n = x.size();
+    lo_ = Vec<Dim>::Constant(std::numeric_limits<Real>::max());
+    Vec<Dim> hi = Vec<Dim>::Constant(std::numeric_limits<Real>::lowest());
+    for (const auto& p : x) {
+      lo_ = lo_.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    if (n == 0) lo_.setZero(), hi.setZero();
+    std::int64_t total = 1;
+    for (int d = 0; d < Dim; ++d) {
+      dims_[d] = static_cast<int>(std::floor((hi[d] - lo_[d]) * inv_cell_)) + 1;
+      stride_[d] = total;
+      total *= dims_[d];
+    }
+    cell_of_.resize(n);
+    cell_start_.assign(static_cast<std::size_t>(total) + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t c = cell_index(x[i]);
+      cell_of_[i] = c;
+      ++cell_start_[c + 1];
+    }
+    for (std::int64_t c = 0; c < total; ++c) cell_start_[c + 1] += cell_start_[c];
+    sorted_.resize(n);
+    std::vector<std::int64_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_of_[i]]++] = static_cast<int>(i);
+  }
+
+  // Particle indices in cell order (stable within a cell).
+  const std::vector<int>& sorted_order() const { return sorted_; }
+
+  // Calls fn(j, r_ij, r2) for every j != i with |x_i - x_j| < radius.
+  template <class Fn>
+  void for_each_neighbor(int i, const std::vector<Vec<Dim>>& x, Fn&& fn) const {
+    for_each_near_point(x[i], x, [&](int j, const Vec<Dim>& r, Real r2) {
+      if (j != i) fn(j, r, r2);
+    });
+  }
+
+  // Calls fn(j, p - x_j, r2) for every j with |p - x_j| < radius.
+  template <class Fn>
+  void for_each_near_point(const Vec<Dim>& p, const std::vector<Vec<Dim>>& x, Fn&& fn) const {
+    int c[Dim];
+    for (int d = 0; d < Dim; ++d) c[d] = static_cast<int>(std::floor((p[d] - lo_[d]) * inv_cell_));
+    const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, dims_[0] - 1);
+    if (x0 > x1) return;
+    auto visit_row = [&](std::int64_t row_base) {
+      const std::int64_t b = cell_start_[row_base + x0], e = cell_start_[row_base + x1 + 1];
+      for (std::int64_t k = b; k < e; ++k) {
+        const int j = sorted_[k];
+        const Vec<Dim> r = p - x[j];
+        const Real r2 = r.squaredNorm();
+        if (r2 < radius2_) fn(j, r, r2);
+      }
+    };
+    if constexpr (Dim == 2) {
+      for (int z = std::max(c[1] - 1, 0); z <= std::min(c[1] + 1, dims_[1] - 1); ++z)
+        visit_row(z * stride_[1]);
+    } else {
+      for (int z = std::max(c[2] - 1, 0); z <= std::min(c[2] + 1, dims_[2] - 1); ++z)
+        for (int y = std::max(c[1] - 1, 0); y <= std::min(c[1] + 1, dims_[1] - 1); ++y)
+          visit_row(z * stride_[2] + y * stride_[1]);
+    }
+  }
+
+ private:
+  std::int64_t cell_index(const Vec<Dim>& p) const {
+    std::int64_t idx = 0;
+    for (int d = 0; d < Dim; ++d) {
+      int c = static_cast<int>(std::floor((p[d] - lo_[d]) * inv_cell_));
+      c = std::clamp(c, 0, dims_[d] - 1);
+      idx += c * stride_[d];
+    }
+    return idx;
+  }
+
+  Real radius_ = 1.0, radius2_ = 1.0, inv_cell_ = 1.0;
+  Vec<Dim> lo_ = Vec<Dim>::Zero();
+  int dims_[Dim] = {};
+  std::int64_t stride_[Dim] = {};
+  std::vector<std::int64_t> cell_of_;
+  std::vector<std::int64_t> cell_start_;
+  std::vector<int> sorted_;
+};
+
+}  // namespace floatsph

@@ -1,0 +1,45 @@
+// The numerical choices of a run, as plain values (filled from the scene by
+// the coupling layer; sph/ never reads YAML).
+#pragma once
+
+#include <string>
+
+#include "sph/kernels.h"
+#include "sph/real.h"
+
+namespace floatsph {
+
+enum class ViscosityType { None, Artificial, Laminar, LaminarSps };
+enum class DiffusionType { None, Molteni, Fourtakas };
+enum class BoundaryType { Dbc, Adami };
+enum class IntegratorType { Symplectic, PredictorCorrector };
+
+template <int Dim>
+struct SchemeOptions {
+  KernelType kernel = KernelType::WendlandC2;
+  ViscosityType viscosity = ViscosityType::Artificial;
+  DiffusionType diffusion = DiffusionType::Fourtakas;
+  BoundaryType boundary = BoundaryType::Dbc;
+  IntegratorType integrator = IntegratorType::Symplectic;
+
+  Real dp = 0.01;
+  Real h = 0.015;
+  Real rho0 = 1000.0;
+  Real c0 = 10.0;
+  Real gamma = 7.0;
+  Vec<Dim> gravity = Vec<Dim>::Zero();
+
+  Real alpha = 0.01;          // artificial viscosity
+  Real nu = 1e-6;             // kinematic viscosity (laminar)
+  Real sps_cs = 0.12;         // Smagorinsky constant
+  Real sps_ci = 0.0066;       // Yoshizawa constant
+  Real delta = 0.1;           // density diffusion
+  Real cfl = 0.2;
+  bool xsph = false;
+  Real xsph_epsilon = 0.5;
+  bool tensile_correction = false;
+  Real tensile_epsilon = 0.2;
+  int shepard_every = 0;
+};
+
+}  // namespace floatsph

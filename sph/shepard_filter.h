@@ -1,0 +1,34 @@
+// Shepard density filter (zeroth-order kernel correction), applied every N
+// steps in the paper preset: rho_a = sum_b m_b W_ab / sum_b (m_b/rho_b) W_ab
+// over fluid neighbours and a itself (Panizzo 2004, as in SPHysics).
+#pragma once
+
+#include <vector>
+
+#include "sph/neighbor_grid.h"
+#include "sph/particle_set.h"
+
+namespace floatsph {
+
+template <int Dim, class Kernel>
+void apply_shepard_filter(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
+                          const Kernel& kernel) {
+  const int n = static_cast<int>(ps.size());
+  std::vector<Real> filtered(ps.density);
+  const Real w0 = kernel.W(0.0);
+#pragma omp parallel for schedule(static, 256)
+  for (int a = 0; a < n; ++a) {
+    if (ps.kind[a] != ParticleKind::Fluid) continue;
+    Real num = ps.mass[a] * w0, den = ps.mass[a] / ps.density[a] * w0;
+    grid.for_each_neighbor(a, ps.position, [&](int b, const Vec<Dim>&, Real r2) {
+      if (ps.kind[b] != ParticleKind::Fluid) return;
+      const Real W = kernel.W(std::sqrt(r2));
+      num += ps.mass[b] * W;
+      den += ps.mass[b] / ps.density[b] * W;
+    });
+    filtered[a] = num / den;
+  }
+  ps.density.swap(filtered);
+}
+
+}  // namespace floatsph

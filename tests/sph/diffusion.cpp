@@ -1,0 +1,261 @@
+// Density diffusion (Molteni & Colagrossi 2009; Fourtakas et al. 2019) through
+// the full force model: sign, size, conservation, and the hydrostatic case.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "sph/density_diffusion.h"
+#include "sph/equation_of_state.h"
+#include "sph/force_model.h"
+#include "sph/lattice.h"
+#include "tests/sph/sph_test_util.h"
+
+namespace floatsph {
+namespace {
+
+constexpr Real kDp = 0.01;
+constexpr Real kH = 0.015;  // Wendland, h = 1.5 dp
+constexpr Real kAmp = 1.0;  // bump amplitude, kg/m^3
+constexpr Real kSigma = 0.04;
+const Vec<2> kCentre(0.2, 0.2);
+
+SchemeOptions<2> diffusion_only(DiffusionType model) {
+  SchemeOptions<2> o;
+  o.kernel = KernelType::WendlandC2;
+  o.viscosity = ViscosityType::None;
+  o.diffusion = model;
+  o.dp = kDp;
+  o.h = kH;
+  o.c0 = 10.0;
+  o.delta = 0.1;
+  o.gravity = Vec<2>::Zero();
+  return o;
+}
+
+// 40 x 40 particles at rest with a Gaussian density bump in the middle.
+ParticleSet<2> bump_block() {
+  ParticleSet<2> ps = test::fluid_block<2>(Vec<2>(0.0, 0.0), Vec<2>(0.4, 0.4), kDp);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const Real s2 = (ps.position[i] - kCentre).squaredNorm();
+    ps.density[i] = 1000.0 + kAmp * std::exp(-s2 / (2.0 * kSigma * kSigma));
+  }
+  return ps;
+}
+
+// Laplacian of the bump at distance s from its centre (2D).
+Real bump_laplacian(Real s) {
+  const Real s2 = s * s, sg2 = kSigma * kSigma;
+  return kAmp * std::exp(-s2 / (2.0 * sg2)) * (s2 / (sg2 * sg2) - 2.0 / sg2);
+}
+
+TEST(Diffusion, MolteniBumpSignAndSize) {
+  ParticleSet<2> ps = bump_block();
+  ASSERT_EQ(ps.size(), 1600u);
+  const auto opt = diffusion_only(DiffusionType::Molteni);
+  const auto d = test::evaluate(opt, ps);
+  const Real D = opt.delta * opt.h * opt.c0;  // continuum limit: drho/dt = delta h c0 lap(rho)
+  const Real lap_max = std::abs(bump_laplacian(0.0));
+  int centre_checked = 0, rim_checked = 0;
+  Real worst = 0.0;
+  for (std::size_t a = 0; a < ps.size(); ++a) {
+    const Real s = (ps.position[a] - kCentre).norm();
+    const Real rate = d.density_rate[a];
+    if (s < 1.1 * kSigma) {
+      EXPECT_LT(rate, 0.0) << "peak must lose density, s/sigma " << s / kSigma;
+      ++centre_checked;
+    }
+    if (s > 1.7 * kSigma && s < 3.0 * kSigma) {
+      EXPECT_GT(rate, 0.0) << "rim must gain density, s/sigma " << s / kSigma;
+      ++rim_checked;
+    }
+    if (s < 3.0 * kSigma) worst = std::max(worst, std::abs(rate - D * bump_laplacian(s)));
+  }
+  EXPECT_GT(centre_checked, 10);
+  EXPECT_GT(rim_checked, 30);
+  std::printf("[ measured ] Molteni bump: rate at peak vs delta h c0 lap(rho): worst deviation "
+              "%.4f of max |delta h c0 lap(rho)| = %.3f kg/m3/s\n",
+              worst / (D * lap_max), D * lap_max);
+  // Discretisation (h/sigma = 0.375) and eta^2 make a few per cent; a wrong
+  // coefficient (factor 2) or sign would be 100 %.
+  EXPECT_LT(worst, 0.08 * D * lap_max);
+  // Velocities are zero: the acceleration comes from pressure only and the
+  // continuity term vanishes, so all of drho/dt is diffusion.
+  for (std::size_t a = 0; a < ps.size(); ++a) EXPECT_TRUE(d.acceleration[a].allFinite());
+}
+
+// sum_a V_a drho_a/dt = 0 exactly (pair terms are antisymmetric once weighted
+// by V_a = m_a / rho_a: term_ab V_a = -term_ba V_b), while the unweighted sum
+// is not zero (it is -sum (rho_a - rho_b)^2 |K| m / (rho_a rho_b) < 0).
+TEST(Diffusion, MolteniVolumeWeightedSumVanishes) {
+  for (DiffusionType model : {DiffusionType::Molteni, DiffusionType::Fourtakas}) {
+    ParticleSet<2> ps = bump_block();
+    // Unequal masses too: the V-weighted identity does not need equal masses.
+    for (std::size_t a = 0; a < ps.size(); ++a) ps.mass[a] *= 1.0 + 0.3 * std::sin(1.7 * a);
+    const auto d = test::evaluate(diffusion_only(model), ps);
+    Real sum_v = 0.0, abs_v = 0.0, sum_plain = 0.0;
+    for (std::size_t a = 0; a < ps.size(); ++a) {
+      const Real V = ps.mass[a] / ps.density[a];
+      sum_v += V * d.density_rate[a];
+      abs_v += V * std::abs(d.density_rate[a]);
+      sum_plain += ps.mass[a] * d.density_rate[a] / 1000.0;
+    }
+    std::printf("[ measured ] sum V drho = %.3e of sum V |drho|; sum m drho / rho0 = %.3e\n",
+                sum_v / abs_v, sum_plain / abs_v);
+    EXPECT_LT(std::abs(sum_v), 1e-10 * abs_v);
+    EXPECT_GT(std::abs(sum_plain), 1e3 * std::abs(sum_v));
+  }
+}
+
+// Without gravity Fourtakas subtracts nothing: identical to Molteni.
+TEST(Diffusion, FourtakasWithoutGravityIsMolteni) {
+  ParticleSet<2> a = bump_block(), b = bump_block();
+  const auto dm = test::evaluate(diffusion_only(DiffusionType::Molteni), a);
+  const auto df = test::evaluate(diffusion_only(DiffusionType::Fourtakas), b);
+  ASSERT_EQ(dm.density_rate.size(), df.density_rate.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(dm.density_rate[i], df.density_rate[i]);
+  // And "none" gives no rate at all (velocities are zero).
+  ParticleSet<2> c = bump_block();
+  const auto dn = test::evaluate(diffusion_only(DiffusionType::None), c);
+  for (Real r : dn.density_rate) EXPECT_EQ(r, 0.0);
+}
+
+// Explicit Euler of the density only (positions frozen): the peak decays
+// monotonically, like a Gaussian under diffusion with D = delta h c0, and the
+// volume-weighted increments sum to zero at every step.
+TEST(Diffusion, MolteniEulerDecay) {
+  ParticleSet<2> ps = bump_block();
+  const auto opt = diffusion_only(DiffusionType::Molteni);
+  auto model = make_force_model(opt);
+  NeighborGrid<2> grid(2.0 * opt.h);
+  grid.build(ps.position);
+  Derivatives<2> d;
+  const Real dt = 1e-4;
+  const int steps = 300;
+  Real mass0 = 0.0;
+  for (Real m : ps.mass) mass0 += m;
+  auto log_sum = [&] {
+    Real s = 0.0;
+    for (std::size_t a = 0; a < ps.size(); ++a) s += ps.mass[a] * std::log(ps.density[a] / 1000.0);
+    return s;
+  };
+  const Real log0 = log_sum();
+  Real peak_prev = 0.0;
+  for (Real r : ps.density) peak_prev = std::max(peak_prev, r);
+  Real cum = 0.0, cum_abs = 0.0, euler_loss = 0.0, worst_step = 0.0;
+  for (int n = 0; n < steps; ++n) {
+    model->compute(ps, grid, d);
+    Real s = 0.0, sa = 0.0;
+    for (std::size_t a = 0; a < ps.size(); ++a) {
+      const Real V = ps.mass[a] / ps.density[a];
+      const Real inc = dt * d.density_rate[a];
+      s += V * inc;
+      sa += V * std::abs(inc);
+      // Second-order Euler change of sum m ln rho: -m (inc/rho)^2 / 2.
+      euler_loss += 0.5 * ps.mass[a] * (inc / ps.density[a]) * (inc / ps.density[a]);
+      ps.density[a] += inc;
+    }
+    worst_step = std::max(worst_step, std::abs(s) / sa);
+    cum += s;
+    cum_abs += sa;
+    Real peak = 0.0;
+    for (Real r : ps.density) peak = std::max(peak, r);
+    ASSERT_LT(peak, peak_prev) << "step " << n;
+    peak_prev = peak;
+  }
+  EXPECT_LT(worst_step, 1e-10);
+  EXPECT_LT(std::abs(cum), 1e-10 * cum_abs);
+  // sum m ln rho is conserved by the exact flow (d/dt = sum V drho/dt = 0);
+  // explicit Euler changes it by exactly its second-order term.
+  const Real dlog = log_sum() - log0;
+  std::printf("[ measured ] Euler: change of sum m ln rho %.4e, predicted Euler loss %.4e\n", dlog,
+              -euler_loss);
+  EXPECT_NEAR(dlog, -euler_loss, 0.02 * euler_loss);
+  Real mass = 0.0;
+  for (Real m : ps.mass) mass += m;
+  EXPECT_EQ(mass, mass0);
+  // Gaussian in 2D: peak A sigma^2 / (sigma^2 + 2 D t).
+  const Real D = opt.delta * opt.h * opt.c0, t = steps * dt;
+  const Real expected = kAmp * kSigma * kSigma / (kSigma * kSigma + 2.0 * D * t);
+  const Real peak_excess = peak_prev - 1000.0;
+  std::printf("[ measured ] peak excess after %.3f s: %.4f kg/m3 (continuum %.4f)\n", t,
+              peak_excess, expected);
+  EXPECT_LT(peak_excess, 0.8 * kAmp);
+  EXPECT_NEAR(peak_excess, expected, 0.05 * kAmp);
+}
+
+// The hydrostatic term of Fourtakas against the exact difference of
+// hydrostatic densities, rho0 ((1 + x)^(1/gamma) - 1) with x = rho0 g.r / B.
+TEST(Diffusion, FourtakasHydrostaticTermIsTaitToSecondOrder) {
+  FourtakasDiffusion f;
+  f.coeff = 1.0;
+  f.eta2 = 0.0;
+  f.rho0 = 1000.0;
+  f.inv_gamma = 1.0 / 7.0;
+  const Real c0 = 20.0;
+  f.rho0_over_B = 7.0 / (c0 * c0);
+  PairGeometry<2> g;
+  g.r2 = 1.0;
+  g.F = 1.0;  // rate = (rho_a - rho_b - hydro) * r2 F / r2 * m_b / rho_b
+  g.rho_a = g.rho_b = 1000.0;
+  g.v = Vec<2>::Zero();
+  g.vr = 0.0;
+  const Vec<2> gravity(0.0, -9.81);
+  for (Real dz : {-0.03, -0.01, 0.005, 0.02, 0.3}) {
+    g.r = Vec<2>(0.004, dz);
+    const Real hydro = -f.rate(g, 1000.0, gravity);  // rho_a == rho_b
+    const Real x = f.rho0_over_B * gravity.dot(g.r);
+    const Real exact = 1000.0 * (std::pow(1.0 + x, 1.0 / 7.0) - 1.0);
+    EXPECT_NEAR(hydro, exact, 1000.0 * std::abs(x * x * x) + 1e-12) << "dz " << dz;
+    // Below (dz < 0) the hydrostatic density is higher: rho^H_a - rho^H_b > 0.
+    EXPECT_EQ(hydro > 0.0, dz < 0.0);
+  }
+}
+
+// On the hydrostatic profile, Molteni diffuses (its truncated stencil at the
+// free surface and the bottom sees the vertical density gradient), Fourtakas
+// almost does not: what is left is its linearisation of the Tait law about
+// p = 0, (1 + p/B)^(1/gamma - 1) - 1 ~ -(6/7) p/B relative at depth.
+TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
+  const Real H = 0.3, c0 = 20.0, g = 9.81;
+  ParticleSet<2> base = test::fluid_block<2>(Vec<2>(0.0, 0.0), Vec<2>(0.4, H), kDp);
+  TaitEquationOfState eos;
+  eos.c0 = c0;
+  set_hydrostatic_density(base, eos, Vec<2>(0.0, -g), kDp);
+  auto opt = diffusion_only(DiffusionType::Molteni);
+  opt.c0 = c0;
+  opt.gravity = Vec<2>(0.0, -g);
+  ParticleSet<2> pm = base, pf = base;
+  const auto dm = test::evaluate(opt, pm);
+  opt.diffusion = DiffusionType::Fourtakas;
+  const auto df = test::evaluate(opt, pf);
+  Real max_m = 0.0, max_f = 0.0, max_f_top = 0.0, max_m_top = 0.0;
+  Real worst_excess = 0.0;
+  const Real p_over_B_bottom = eos.rho0 * g * H / eos.B();
+  for (std::size_t a = 0; a < base.size(); ++a) {
+    max_m = std::max(max_m, std::abs(dm.density_rate[a]));
+    max_f = std::max(max_f, std::abs(df.density_rate[a]));
+    const Real depth = H - base.position[a][1];
+    if (depth < 0.5 * H) {
+      max_m_top = std::max(max_m_top, std::abs(dm.density_rate[a]));
+      max_f_top = std::max(max_f_top, std::abs(df.density_rate[a]));
+    }
+    // Per particle, the Fourtakas residual is at most the linearisation error
+    // (with 25 % margin) of the Molteni rate, plus a round-off floor.
+    const Real lin = (6.0 / 7.0) * eos.rho0 * g * (depth + 2.0 * kH) / eos.B();
+    worst_excess = std::max(worst_excess, std::abs(df.density_rate[a]) -
+                                              1.25 * lin * std::abs(dm.density_rate[a]));
+  }
+  std::printf("[ measured ] hydrostatic block: max |drho/dt| Molteni %.4g, Fourtakas %.4g "
+              "(ratio %.3g; upper half %.3g; (6/7) p/B at the bottom %.3g)\n",
+              max_m, max_f, max_f / max_m, max_f_top / max_m_top,
+              (6.0 / 7.0) * p_over_B_bottom);
+  EXPECT_GT(max_m, 1.0);  // kg/m3/s: Molteni is far from zero
+  EXPECT_LT(max_f, 0.06 * max_m);
+  EXPECT_LT(max_f_top, 1e-3 * max_m_top);
+  EXPECT_LT(worst_excess, 1e-9 * max_m);
+}
+
+}  // namespace
+}  // namespace floatsph
