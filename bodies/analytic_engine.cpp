@@ -18,7 +18,8 @@ int AnalyticEngine::add_body(const BodyDescription& description) {
   Body b;
   b.description = description;
   b.description.orientation.normalize();
-  if (description.shape.is_2d()) b.description.orientation = planar_orientation(description.orientation);
+  if (description.shape.is_2d())
+    b.description.orientation = planar_orientation(description.orientation);
   b.frame = body_frame(b.description);
   b.properties.mass = description.mass;
   b.properties.moments = b.frame.axes.moments;
@@ -27,7 +28,8 @@ int AnalyticEngine::add_body(const BodyDescription& description) {
   b.sim.position = description.position;
   b.sim.orientation = b.frame.principal_orientation(b.description.orientation);
   if (description.motion == MotionKind::Free) {
-    b.sim.linear_velocity = description.initial_linear_velocity.cwiseProduct(description.linear_factor);
+    b.sim.linear_velocity =
+        description.initial_linear_velocity.cwiseProduct(description.linear_factor);
     b.sim.angular_velocity =
         description.initial_angular_velocity.cwiseProduct(description.angular_factor);
   }
@@ -71,8 +73,8 @@ void AnalyticEngine::substep(Real h) {
     const Body& b = bodies_[i];
     if (b.description.motion != MotionKind::Free) continue;
     const Vec3 arm = b.sim.orientation * b.frame.to_principal(line.fairlead);
-    const MooringForce mf = mooring_force(line, b.sim.position + arm,
-                                          b.sim.linear_velocity + b.sim.angular_velocity.cross(arm));
+    const MooringForce mf = mooring_force(
+        line, b.sim.position + arm, b.sim.linear_velocity + b.sim.angular_velocity.cross(arm));
     force[i] += mf.force;
     torque[i] += arm.cross(mf.force.cwiseProduct(b.properties.linear_factor));
   }

@@ -1,10 +1,9 @@
 #include "bodies/body_description.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-
-#include <Eigen/Eigenvalues>
 
 namespace floatsph {
 namespace {
@@ -52,6 +51,13 @@ void validate_body_description(const BodyDescription& b) {
     if (std::abs(q.x()) > 1e-12 || std::abs(q.z()) > 1e-12) {
       fail(b, "a 2D body may only be turned about the y axis");
     }
+  }
+  if (b.motion == MotionKind::Prescribed && b.shape.is_2d()) {
+    const PrescribedMotion& m = b.prescribed;
+    bool in_plane = m.angular_velocity().x() == 0 && m.angular_velocity().z() == 0 &&
+                    m.linear_velocity().y() == 0 && m.amplitude().y() == 0;
+    for (const Vec3& v : m.velocities()) in_plane = in_plane && v.y() == 0;
+    if (!in_plane) fail(b, "a 2D body's prescribed motion must stay in the x-z plane");
   }
   if (b.motion != MotionKind::Free) return;
   if (!(b.mass > 0)) {

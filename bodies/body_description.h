@@ -7,9 +7,8 @@
 // along the shape axes. 2D bodies: mass and inertia per metre of depth.
 #pragma once
 
-#include <string>
-
 #include <Eigen/Geometry>
+#include <string>
 
 #include "bodies/contact_params.h"
 #include "bodies/prescribed_motion.h"
@@ -25,15 +24,15 @@ struct BodyDescription {
   Shape shape;
   Vec3 position = Vec3::Zero();  // world position of the centre of mass
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // shape -> world
-  Real mass = 0;                               // kg (kg/m in 2D)
-  Vec3 center_of_mass = Vec3::Zero();          // shape coordinates
-  Mat3 inertia = Mat3::Identity();             // about the centre of mass, shape axes
+  Real mass = 0;                                                    // kg (kg/m in 2D)
+  Vec3 center_of_mass = Vec3::Zero();                               // shape coordinates
+  Mat3 inertia = Mat3::Identity();  // about the centre of mass, shape axes
   MotionKind motion = MotionKind::Free;
-  PrescribedMotion prescribed;                 // used when motion == Prescribed
+  PrescribedMotion prescribed;                   // used when motion == Prescribed
   Vec3 initial_linear_velocity = Vec3::Zero();   // Free bodies, world frame
   Vec3 initial_angular_velocity = Vec3::Zero();  // Free bodies, world frame
-  Vec3 linear_factor = Vec3::Ones();   // 1 = free, 0 = locked, per world axis
-  Vec3 angular_factor = Vec3::Ones();  // (1,0,1) and (0,1,0) for 2D bodies
+  Vec3 linear_factor = Vec3::Ones();             // 1 = free, 0 = locked, per world axis
+  Vec3 angular_factor = Vec3::Ones();            // (1,0,1) and (0,1,0) for 2D bodies
   ContactParams contact;
 };
 

@@ -26,13 +26,13 @@ struct BodyState {
 
 // A mooring line evaluated at the current poses.
 struct MooringState {
-  Real tension = 0;  // N, positive pulls
-  Real stretch = 0;  // m
+  Real tension = 0;           // N, positive pulls
+  Real stretch = 0;           // m
   Vec3 force = Vec3::Zero();  // on the body, world frame
 };
 
 struct EngineOptions {
-  Real max_substep = 1e-4;    // s, longest internal step of advance()
+  Real max_substep = 1e-4;     // s, longest internal step of advance()
   int solver_iterations = 10;  // Bullet constraint-solver iterations
 };
 

@@ -162,7 +162,8 @@ int BulletEngine::add_body(const BodyDescription& description) {
     rb.setFlags(BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
     rb.setLinearFactor(to_bt(description.linear_factor));
     rb.setAngularFactor(to_bt(description.angular_factor));
-    rb.setLinearVelocity(to_bt(description.initial_linear_velocity.cwiseProduct(description.linear_factor)));
+    rb.setLinearVelocity(
+        to_bt(description.initial_linear_velocity.cwiseProduct(description.linear_factor)));
     rb.setAngularVelocity(
         to_bt(description.initial_angular_velocity.cwiseProduct(description.angular_factor)));
   }
@@ -187,7 +188,8 @@ int BulletEngine::add_hinge(const HingeDescription& hinge) {
     throw std::invalid_argument("hinge '" + hinge.name + "': a body cannot be hinged to itself");
   }
   if (!(hinge.axis.norm() > 0) || !hinge.pivot.allFinite()) {
-    throw std::invalid_argument("hinge '" + hinge.name + "': needs a finite pivot and non-zero axis");
+    throw std::invalid_argument("hinge '" + hinge.name +
+                                "': needs a finite pivot and non-zero axis");
   }
   const Vec3 axis = hinge.axis.normalized();
   const btTransform ta = a.rigid->getCenterOfMassTransform();
@@ -206,7 +208,8 @@ int BulletEngine::add_hinge(const HingeDescription& hinge) {
     qb0 = from_bt(tb.getRotation());
   }
   impl_->world->addConstraint(c.get(), true);
-  impl_->hinges.push_back({hinge, std::move(c), HingeSpring(hinge, from_bt(ta.getRotation()), qb0)});
+  impl_->hinges.push_back(
+      {hinge, std::move(c), HingeSpring(hinge, from_bt(ta.getRotation()), qb0)});
   return static_cast<int>(impl_->hinges.size()) - 1;
 }
 
@@ -224,7 +227,9 @@ void BulletEngine::add_static_box(const Vec3& min, const Vec3& max, const Contac
   impl_->walls.push_back(std::move(w));
 }
 
-void BulletEngine::set_gravity(const Vec3& g) { impl_->gravity = g; }
+void BulletEngine::set_gravity(const Vec3& g) {
+  impl_->gravity = g;
+}
 
 void BulletEngine::set_fluid_wrench(int body, const Vec3& force, const Vec3& moment) {
   Impl::Body& b = impl_->body_at(body);
@@ -292,15 +297,30 @@ MooringState BulletEngine::mooring_state(int line) const {
   return evaluate_mooring_state(l, impl_->body_at(l.body).description, state(l.body));
 }
 
-Real BulletEngine::time() const { return impl_->time; }
-int BulletEngine::body_count() const { return static_cast<int>(impl_->bodies.size()); }
-int BulletEngine::mooring_count() const { return static_cast<int>(impl_->moorings.size()); }
+Real BulletEngine::time() const {
+  return impl_->time;
+}
+int BulletEngine::body_count() const {
+  return static_cast<int>(impl_->bodies.size());
+}
+int BulletEngine::mooring_count() const {
+  return static_cast<int>(impl_->moorings.size());
+}
 
 Real BulletEngine::hinge_angle(int hinge) const {
   if (hinge < 0 || hinge >= static_cast<int>(impl_->hinges.size())) {
     throw std::out_of_range("no hinge with index " + std::to_string(hinge));
   }
-  return impl_->hinges[static_cast<std::size_t>(hinge)].spring.angle();
+  const Impl::Hinge& h = impl_->hinges[static_cast<std::size_t>(hinge)];
+  const btRigidBody* a = impl_->bodies[static_cast<std::size_t>(h.description.body_a)].rigid.get();
+  const Eigen::Quaterniond qa = from_bt(a->getCenterOfMassTransform().getRotation());
+  Eigen::Quaterniond qb = Eigen::Quaterniond::Identity();
+  if (h.description.body_b >= 0) {
+    qb = from_bt(impl_->bodies[static_cast<std::size_t>(h.description.body_b)]
+                     .rigid->getCenterOfMassTransform()
+                     .getRotation());
+  }
+  return h.spring.angle(qa, qb);
 }
 
 }  // namespace floatsph

@@ -14,8 +14,12 @@ static_assert(sizeof(btScalar) == sizeof(double),
 
 namespace floatsph {
 
-inline btVector3 to_bt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
-inline Vec3 from_bt(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+inline btVector3 to_bt(const Vec3& v) {
+  return btVector3(v.x(), v.y(), v.z());
+}
+inline Vec3 from_bt(const btVector3& v) {
+  return Vec3(v.x(), v.y(), v.z());
+}
 inline btQuaternion to_bt(const Eigen::Quaterniond& q) {
   return btQuaternion(q.x(), q.y(), q.z(), q.w());
 }

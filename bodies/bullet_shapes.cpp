@@ -6,7 +6,9 @@
 namespace floatsph {
 namespace {
 
-Real margin_for(Real smallest_size) { return std::min(1e-3, 0.1 * smallest_size); }
+Real margin_for(Real smallest_size) {
+  return std::min(1e-3, 0.1 * smallest_size);
+}
 
 // Shape placed in the principal frame: wraps it in a compound when the
 // native frame (rotation native_rot) differs from the principal frame.

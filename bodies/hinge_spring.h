@@ -21,7 +21,8 @@ class HingeSpring {
   Vec3 torque(const Eigen::Quaterniond& q_a, const Eigen::Quaterniond& q_b, const Vec3& w_a,
               const Vec3& w_b);
 
-  Real angle() const { return angle_; }
+  // Angle for the given orientations, continued from the last torque() call.
+  Real angle(const Eigen::Quaterniond& q_a, const Eigen::Quaterniond& q_b) const;
 
  private:
   HingeDescription hinge_;

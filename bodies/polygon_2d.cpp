@@ -9,7 +9,9 @@
 namespace floatsph {
 namespace {
 
-std::size_t next(std::size_t i, std::size_t n) { return (i + 1) % n; }
+std::size_t next(std::size_t i, std::size_t n) {
+  return (i + 1) % n;
+}
 
 // Signed orientation of (a, b, c) with a tolerance relative to the edge size.
 int orientation(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, Real scale2) {
@@ -86,7 +88,8 @@ PolygonMoments polygon_moments(const Polygon2& poly) {
 
 Real polygon_perimeter(const Polygon2& poly) {
   Real len = 0;
-  for (std::size_t i = 0; i < poly.size(); ++i) len += (poly[next(i, poly.size())] - poly[i]).norm();
+  for (std::size_t i = 0; i < poly.size(); ++i)
+    len += (poly[next(i, poly.size())] - poly[i]).norm();
   return len;
 }
 

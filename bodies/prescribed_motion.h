@@ -6,9 +6,8 @@
 // orientation0 are the body's initial pose.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "sph/real.h"
 

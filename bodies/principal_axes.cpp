@@ -1,8 +1,7 @@
 #include "bodies/principal_axes.h"
 
-#include <cmath>
-
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
 namespace floatsph {
 
@@ -27,8 +26,8 @@ PrincipalAxes principal_axes(const Mat3& inertia, bool planar_y) {
                       s * s * ixx + 2.0 * c * s * ixz + c * c * izz);
     return pa;
   }
-  const bool diagonal = diagonal_xz && std::abs(inertia(0, 1)) <= tiny &&
-                        std::abs(inertia(1, 2)) <= tiny;
+  const bool diagonal =
+      diagonal_xz && std::abs(inertia(0, 1)) <= tiny && std::abs(inertia(1, 2)) <= tiny;
   if (diagonal) {
     pa.moments = inertia.diagonal();
     return pa;

@@ -1,8 +1,7 @@
 #include "bodies/rigid_body_step.h"
 
-#include <cmath>
-
 #include <Eigen/LU>
+#include <cmath>
 
 namespace floatsph {
 namespace {
@@ -46,9 +45,8 @@ void rigid_body_step(RigidBodyState& s, const RigidBodyProperties& p, const Vec3
   const Mat3 inv_inertia_world = r * p.moments.cwiseInverse().asDiagonal() * r.transpose();
   const Vec3 gyro = gyroscopic_velocity_change(s.orientation, p.moments, s.angular_velocity, dt);
   s.linear_velocity += force.cwiseProduct(p.linear_factor) * (dt / p.mass);
-  s.angular_velocity +=
-      inv_inertia_world * torque.cwiseProduct(p.angular_factor) * dt +
-      gyro.cwiseProduct(p.angular_factor);
+  s.angular_velocity += inv_inertia_world * torque.cwiseProduct(p.angular_factor) * dt +
+                        gyro.cwiseProduct(p.angular_factor);
   s.position += s.linear_velocity * dt;
   s.orientation = integrate_orientation(s.orientation, s.angular_velocity, dt);
 }

@@ -7,9 +7,8 @@
 // the x and z of the query point and answer with y = 0.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "bodies/polygon_2d.h"
 #include "sph/real.h"

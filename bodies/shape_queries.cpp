@@ -74,15 +74,17 @@ Real Shape::signed_distance(const Vec3& p) const {
       return p.norm() - radius_;
     case ShapeKind::Cylinder: {
       const Vec3 local = cylinder_rotation().conjugate() * p;
-      const Vec<2> q = Vec<2>(std::hypot(local.x(), local.z()) - radius_,
-                              std::abs(local.y()) - 0.5 * length_);
+      const Vec<2> q =
+          Vec<2>(std::hypot(local.x(), local.z()) - radius_, std::abs(local.y()) - 0.5 * length_);
       return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
     }
   }
   return 0;
 }
 
-bool Shape::contains(const Vec3& p) const { return signed_distance(p) <= 0; }
+bool Shape::contains(const Vec3& p) const {
+  return signed_distance(p) <= 0;
+}
 
 SurfacePoint Shape::closest_surface_point(const Vec3& p) const {
   SurfacePoint sp;

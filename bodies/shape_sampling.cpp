@@ -86,7 +86,8 @@ void sample_cylinder_y(Real r, Real len, Real spacing, std::vector<SurfacePoint>
       const int m = divisions(2.0 * kPi * r_mid, spacing, 3);
       for (int i = 0; i < m; ++i) {
         const Real phi = 2.0 * kPi * (i + 0.5 * (k % 2)) / m;
-        out.push_back({Vec3(r_mid * std::cos(phi), y, r_mid * std::sin(phi)), normal, ring_area / m});
+        out.push_back(
+            {Vec3(r_mid * std::cos(phi), y, r_mid * std::sin(phi)), normal, ring_area / m});
       }
     }
   }

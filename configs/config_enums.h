@@ -20,10 +20,10 @@ enum class IntegratorKind { Symplectic, PredictorCorrector };
 enum class FluidBlockKind { Box, Polygon };
 enum class ProbeType { Pressure, Elevation, Front, KineticEnergy, Mass };
 enum class ShapeType { Box, Circle, Wedge, Polygon, Sphere, Cylinder };
-enum class MotionKind { Fixed, Prescribed, Free };
+enum class MotionChoice { Fixed, Prescribed, Free };
 enum class PrescribedType { Constant, Sinusoid, Table };
-enum class ShellPlacement { Lattice, Surface };
-enum class MooringLaw { Study, Bilinear, Linear };
+enum class ShellPlacementKind { Lattice, Surface };
+enum class MooringLawChoice { Study, Bilinear, Linear };
 enum class JointType { Hinge };
 enum class ForceMethod { Pairwise, PressureIntegration };
 enum class BodyEngineKind { Bullet, Analytic };
@@ -32,10 +32,10 @@ enum class BodyEngineKind { Bullet, Analytic };
 template <class E>
 struct EnumNames;
 
-#define FLOATSPH_ENUM_NAMES(E, ...)                                             \
-  template <>                                                                   \
-  struct EnumNames<E> {                                                         \
-    static constexpr std::array entries{__VA_ARGS__};                           \
+#define FLOATSPH_ENUM_NAMES(E, ...)                   \
+  template <>                                         \
+  struct EnumNames<E> {                               \
+    static constexpr std::array entries{__VA_ARGS__}; \
   };
 
 using EnumText = std::string_view;
@@ -44,8 +44,7 @@ FLOATSPH_ENUM_NAMES(Preset, std::pair{Preset::Modern, EnumText("modern")},
                     std::pair{Preset::Paper, EnumText("paper")})
 FLOATSPH_ENUM_NAMES(KernelKind, std::pair{KernelKind::WendlandC2, EnumText("wendland_c2")},
                     std::pair{KernelKind::CubicSpline, EnumText("cubic_spline")})
-FLOATSPH_ENUM_NAMES(ViscosityModel,
-                    std::pair{ViscosityModel::Artificial, EnumText("artificial")},
+FLOATSPH_ENUM_NAMES(ViscosityModel, std::pair{ViscosityModel::Artificial, EnumText("artificial")},
                     std::pair{ViscosityModel::Laminar, EnumText("laminar")},
                     std::pair{ViscosityModel::LaminarSps, EnumText("laminar_sps")},
                     std::pair{ViscosityModel::None, EnumText("none")})
@@ -55,10 +54,8 @@ FLOATSPH_ENUM_NAMES(DensityDiffusionModel,
                     std::pair{DensityDiffusionModel::None, EnumText("none")})
 FLOATSPH_ENUM_NAMES(BoundaryKind, std::pair{BoundaryKind::Dbc, EnumText("dbc")},
                     std::pair{BoundaryKind::Adami, EnumText("adami")})
-FLOATSPH_ENUM_NAMES(IntegratorKind,
-                    std::pair{IntegratorKind::Symplectic, EnumText("symplectic")},
-                    std::pair{IntegratorKind::PredictorCorrector,
-                              EnumText("predictor_corrector")})
+FLOATSPH_ENUM_NAMES(IntegratorKind, std::pair{IntegratorKind::Symplectic, EnumText("symplectic")},
+                    std::pair{IntegratorKind::PredictorCorrector, EnumText("predictor_corrector")})
 FLOATSPH_ENUM_NAMES(FluidBlockKind, std::pair{FluidBlockKind::Box, EnumText("box")},
                     std::pair{FluidBlockKind::Polygon, EnumText("polygon")})
 FLOATSPH_ENUM_NAMES(ProbeType, std::pair{ProbeType::Pressure, EnumText("pressure")},
@@ -72,22 +69,20 @@ FLOATSPH_ENUM_NAMES(ShapeType, std::pair{ShapeType::Box, EnumText("box")},
                     std::pair{ShapeType::Polygon, EnumText("polygon")},
                     std::pair{ShapeType::Sphere, EnumText("sphere")},
                     std::pair{ShapeType::Cylinder, EnumText("cylinder")})
-FLOATSPH_ENUM_NAMES(MotionKind, std::pair{MotionKind::Fixed, EnumText("fixed")},
-                    std::pair{MotionKind::Prescribed, EnumText("prescribed")},
-                    std::pair{MotionKind::Free, EnumText("free")})
-FLOATSPH_ENUM_NAMES(PrescribedType,
-                    std::pair{PrescribedType::Constant, EnumText("constant")},
+FLOATSPH_ENUM_NAMES(MotionChoice, std::pair{MotionChoice::Fixed, EnumText("fixed")},
+                    std::pair{MotionChoice::Prescribed, EnumText("prescribed")},
+                    std::pair{MotionChoice::Free, EnumText("free")})
+FLOATSPH_ENUM_NAMES(PrescribedType, std::pair{PrescribedType::Constant, EnumText("constant")},
                     std::pair{PrescribedType::Sinusoid, EnumText("sinusoid")},
                     std::pair{PrescribedType::Table, EnumText("table")})
-FLOATSPH_ENUM_NAMES(ShellPlacement, std::pair{ShellPlacement::Lattice, EnumText("lattice")},
-                    std::pair{ShellPlacement::Surface, EnumText("surface")})
-FLOATSPH_ENUM_NAMES(MooringLaw, std::pair{MooringLaw::Study, EnumText("study")},
-                    std::pair{MooringLaw::Bilinear, EnumText("bilinear")},
-                    std::pair{MooringLaw::Linear, EnumText("linear")})
+FLOATSPH_ENUM_NAMES(ShellPlacementKind, std::pair{ShellPlacementKind::Lattice, EnumText("lattice")},
+                    std::pair{ShellPlacementKind::Surface, EnumText("surface")})
+FLOATSPH_ENUM_NAMES(MooringLawChoice, std::pair{MooringLawChoice::Study, EnumText("study")},
+                    std::pair{MooringLawChoice::Bilinear, EnumText("bilinear")},
+                    std::pair{MooringLawChoice::Linear, EnumText("linear")})
 FLOATSPH_ENUM_NAMES(JointType, std::pair{JointType::Hinge, EnumText("hinge")})
 FLOATSPH_ENUM_NAMES(ForceMethod, std::pair{ForceMethod::Pairwise, EnumText("pairwise")},
-                    std::pair{ForceMethod::PressureIntegration,
-                              EnumText("pressure_integration")})
+                    std::pair{ForceMethod::PressureIntegration, EnumText("pressure_integration")})
 FLOATSPH_ENUM_NAMES(BodyEngineKind, std::pair{BodyEngineKind::Bullet, EnumText("bullet")},
                     std::pair{BodyEngineKind::Analytic, EnumText("analytic")})
 

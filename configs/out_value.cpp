@@ -1,10 +1,10 @@
 #include "configs/out_value.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-
-#include <yaml-cpp/yaml.h>
 
 namespace floatsph {
 namespace {
@@ -24,11 +24,21 @@ std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (unsigned char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (c < 0x20) {
           char buf[8];
@@ -144,7 +154,7 @@ OutValue OutValue::integer(long long v) {
 OutValue OutValue::number(Real v) {
   OutValue out;
   out.kind_ = std::isfinite(v) ? Kind::Number : Kind::Null;
-  out.number_ = v;
+  out.number_ = v == 0 ? 0.0 : v;  // no "-0"
   return out;
 }
 
@@ -179,11 +189,16 @@ OutValue& OutValue::push(OutValue value) {
 
 std::string OutValue::scalar() const {
   switch (kind_) {
-    case Kind::Bool: return bool_ ? "true" : "false";
-    case Kind::Integer: return std::to_string(integer_);
-    case Kind::Number: return exact_number_text(number_);
-    case Kind::Text: return text_;
-    default: return "";
+    case Kind::Bool:
+      return bool_ ? "true" : "false";
+    case Kind::Integer:
+      return std::to_string(integer_);
+    case Kind::Number:
+      return exact_number_text(number_);
+    case Kind::Text:
+      return text_;
+    default:
+      return "";
   }
 }
 

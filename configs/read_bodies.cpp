@@ -50,19 +50,22 @@ void read_shell(const Field& field, ShellConfig& s) {
 }
 
 void read_motion(const MapReader& m, BodyConfig& b, int dimension) {
-  b.motion = m.choice("motion", MotionKind::Free);
+  b.motion = m.choice("motion", MotionChoice::Free);
   if (auto f = m.find("velocity")) b.velocity = f->point(dimension);
-  if (auto f = m.find("angular_velocity")) b.angular_velocity = read_angular_velocity(*f, dimension);
+  if (auto f = m.find("angular_velocity"))
+    b.angular_velocity = read_angular_velocity(*f, dimension);
   if (auto f = m.find("prescribed")) b.prescribed = read_prescribed(*f, dimension);
 
   const bool moving = b.velocity.norm() > 0 || b.angular_velocity.norm() > 0;
-  if (b.motion == MotionKind::Fixed && moving) {
+  if (b.motion == MotionChoice::Fixed && moving) {
     (m.has("velocity") ? m.at("velocity") : m.at("angular_velocity"))
         .fail("a fixed body does not move; use motion: prescribed");
   }
-  if (b.motion == MotionKind::Prescribed && b.prescribed.type == PrescribedType::Table) {
+  if (b.motion == MotionChoice::Prescribed && b.prescribed.type == PrescribedType::Table) {
     m.forbid("velocity", "comes from the prescribed table; leave it out");
-    m.forbid("angular_velocity", "comes from the prescribed table; leave it out");
+  }
+  if (b.motion == MotionChoice::Prescribed && b.prescribed.type == PrescribedType::Sinusoid) {
+    m.forbid("velocity", "comes from the sinusoid's amplitude and period; leave it out");
   }
   b.dofs = m.has("dofs") ? read_dofs(m.at("dofs"), dimension) : default_dofs(dimension);
 }
@@ -74,7 +77,8 @@ BodyConfig read_body(const Field& field, int dimension, Preset preset, std::size
   BodyConfig b;
   b.name = m.text("name", "body_" + std::to_string(index));
   if (auto f = m.find("name")) {
-    f->require(!b.name.empty() && b.name != "ground", "must be a non-empty name other than 'ground'");
+    f->require(!b.name.empty() && b.name != "ground",
+               "must be a non-empty name other than 'ground'");
   }
   b.shape = read_shape(m.required("shape"), dimension);
   b.position = m.required("position").point(dimension);

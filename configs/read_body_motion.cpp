@@ -1,6 +1,7 @@
 // Motion-related parts of a body: orientation, angular velocity, inertia,
 // prescribed motion, free degrees of freedom.
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <numbers>
 
 #include "configs/body_sections.h"
@@ -31,7 +32,8 @@ Quat read_orientation(const Field& field) {
       q->require(v.size() == 4, "expected [w, x, y, z]");
       Quat out(v[0], v[1], v[2], v[3]);
       q->require(out.norm() > 1e-12, "must not be zero");
-      return out.normalized();
+      if (std::abs(out.norm() - 1) > 1e-14) out.normalize();  // keep a written unit one exact
+      return out;
     }
     return read_orientation(m.required("angles_deg"));
   }
@@ -44,7 +46,8 @@ Quat read_orientation(const Field& field) {
 Mat3 read_inertia(const Field& field, int dimension) {
   Mat3 inertia = Mat3::Zero();
   if (dimension == 2) {
-    if (!field.is_scalar()) field.fail("expected a number in 2D (I_yy per metre) (got " + field.shown() + ")");
+    if (!field.is_scalar())
+      field.fail("expected a number in 2D (I_yy per metre) (got " + field.shown() + ")");
     inertia(1, 1) = field.real();
     field.require(inertia(1, 1) > 0, "must be > 0");
     return inertia;
@@ -83,19 +86,13 @@ PrescribedMotionConfig read_prescribed(const Field& field, int dimension) {
     case PrescribedType::Table: {
       m.only({"type", "table"}, "a table prescribed motion");
       const Field table = m.required("table");
-      const std::size_t linear = 1 + dimension;
-      const std::size_t full = linear + (dimension == 2 ? 1 : 3);
-      const std::string form = dimension == 2 ? "[t, vx, vz] or [t, vx, vz, w]"
-                                              : "[t, vx, vy, vz] or [t, vx, vy, vz, wx, wy, wz]";
+      const std::string form = dimension == 2 ? "[t, vx, vz]" : "[t, vx, vy, vz]";
       for (const auto& row : table.items()) {
         const std::vector<Real> v = row.numbers();
-        row.require(v.size() == linear || v.size() == full, "expected a row " + form);
+        row.require(v.size() == static_cast<std::size_t>(1 + dimension), "expected a row " + form);
         VelocitySample s;
         s.t = v[0];
         s.velocity = dimension == 2 ? Vec3(v[1], 0, v[2]) : Vec3(v[1], v[2], v[3]);
-        if (v.size() == full) {
-          s.angular_velocity = dimension == 2 ? Vec3(0, -v[3], 0) : Vec3(v[4], v[5], v[6]);
-        }
         if (p.table.empty()) {
           row.require(s.t >= 0, "the first time must be >= 0");
         } else {

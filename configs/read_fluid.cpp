@@ -46,7 +46,10 @@ FluidConfig read_fluid(const Field& field, int dimension) {
     if (f->is_scalar() && f->node().Scalar() == "auto") {
       fluid.sound_speed_auto = true;
     } else {
-      if (!f->is_scalar()) f->fail("expected a number or auto (got " + f->shown() + ")");
+      Real c0 = 0;
+      if (!f->is_scalar() || !YAML::convert<Real>::decode(f->node(), c0)) {
+        f->fail("expected a number (m/s) or auto (got " + f->shown() + ")");
+      }
       fluid.sound_speed = f->real();
       fluid.sound_speed_auto = false;
       f->require(fluid.sound_speed > 0, "must be > 0 (or auto)");

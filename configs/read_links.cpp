@@ -21,20 +21,21 @@ std::string name_of(const MapReader& m, const std::string& fallback) {
 }
 
 MooringConfig read_mooring(const Field& field, int dimension, std::size_t index) {
-  MapReader m(field, {"name", "body", "anchor", "fairlead", "law", "k1", "k2", "d1",
-                      "rest_length", "damping", "two_sided"});
+  MapReader m(field, {"name", "body", "anchor", "fairlead", "law", "k1", "k2", "d1", "rest_length",
+                      "damping", "two_sided"});
   MooringConfig c;
   c.name = name_of(m, "line_" + std::to_string(index));
   c.body = m.required("body").text();
   c.anchor = m.required("anchor").point(dimension);
   c.fairlead = m.required("fairlead").point(dimension);
-  c.law = m.choice("law", MooringLaw::Bilinear);
+  c.law = m.choice("law", MooringLawChoice::Bilinear);
   const Field k1 = m.required("k1");
   c.k1 = k1.real();
   k1.require(c.k1 >= 0, "must be >= 0");
-  if (c.law == MooringLaw::Linear) {
-    m.only({"name", "body", "anchor", "fairlead", "law", "k1", "rest_length", "damping", "two_sided"},
-           "a linear mooring");
+  if (c.law == MooringLawChoice::Linear) {
+    m.only(
+        {"name", "body", "anchor", "fairlead", "law", "k1", "rest_length", "damping", "two_sided"},
+        "a linear mooring");
   } else {
     const Field k2 = m.required("k2");
     c.k2 = k2.real();
@@ -77,7 +78,8 @@ JointConfig read_joint(const Field& field, int dimension, std::size_t index) {
 std::vector<MooringConfig> read_moorings(const Field& field, int dimension) {
   std::vector<MooringConfig> out;
   const auto items = field.items();
-  for (std::size_t i = 0; i < items.size(); ++i) out.push_back(read_mooring(items[i], dimension, i));
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out.push_back(read_mooring(items[i], dimension, i));
   return out;
 }
 

@@ -9,8 +9,9 @@ int read_axis(const Field& f, int dimension) {
   if (a == "x") return 0;
   if (a == "y" && dimension == 3) return 1;
   if (a == "z") return 2;
-  fail_choice(f, a, dimension == 2 ? std::vector<std::string>{"x", "z"}
-                                   : std::vector<std::string>{"x", "y", "z"});
+  fail_choice(f, a,
+              dimension == 2 ? std::vector<std::string>{"x", "z"}
+                             : std::vector<std::string>{"x", "y", "z"});
 }
 
 int read_direction(const Field& f) {
@@ -26,7 +27,8 @@ ProbeConfig read_probe(const Field& field, int dimension, std::size_t index) {
   p.type = m.required("type").choice<ProbeType>();
   const std::string type(enum_name(p.type));
   p.name = m.text("name", type + "_" + std::to_string(index));
-  if (auto f = m.find("name")) f->require(!p.name.empty() && p.name != "t", "must be a non-empty name other than 't'");
+  if (auto f = m.find("name"))
+    f->require(!p.name.empty() && p.name != "t", "must be a non-empty name other than 't'");
 
   switch (p.type) {
     case ProbeType::Pressure:
@@ -39,8 +41,17 @@ ProbeConfig read_probe(const Field& field, int dimension, std::size_t index) {
         p.at.x() = m.required("x").real();
       } else {
         m.only({"name", "type", "x", "y"}, "a 3D elevation probe");
-        p.at.x() = m.required("x").real();
-        p.at.y() = m.required("y").real();
+        const Field x = m.required("x");
+        if (x.is_sequence()) {  // x: [x, y]
+          m.forbid("y", "is already given in x: [x, y]");
+          const std::vector<Real> xy = x.numbers();
+          x.require(xy.size() == 2, "expected a number or [x, y]");
+          p.at.x() = xy[0];
+          p.at.y() = xy[1];
+        } else {
+          p.at.x() = x.real();
+          p.at.y() = m.required("y").real();
+        }
       }
       break;
     case ProbeType::Front:
@@ -61,7 +72,8 @@ ProbeConfig read_probe(const Field& field, int dimension, std::size_t index) {
 std::vector<ProbeConfig> read_probes(const Field& field, int dimension) {
   std::vector<ProbeConfig> probes;
   const auto items = field.items();
-  for (std::size_t i = 0; i < items.size(); ++i) probes.push_back(read_probe(items[i], dimension, i));
+  for (std::size_t i = 0; i < items.size(); ++i)
+    probes.push_back(read_probe(items[i], dimension, i));
   return probes;
 }
 

@@ -67,10 +67,9 @@ SchemeConfig read_scheme(const std::optional<Field>& field, int dimension) {
   if (!field) return scheme_preset(Preset::Modern, dimension);
   if (field->is_scalar()) return scheme_preset(field->choice<Preset>(), dimension);
 
-  MapReader m(*field,
-              {"preset", "kernel", "h_over_dp", "coefh", "viscosity", "density_diffusion",
-               "boundary", "integrator", "cfl", "xsph", "shepard_every", "tensile_correction",
-               "shifting"});
+  MapReader m(*field, {"preset", "kernel", "h_over_dp", "coefh", "viscosity", "density_diffusion",
+                       "boundary", "integrator", "cfl", "xsph", "shepard_every",
+                       "tensile_correction", "shifting"});
   SchemeConfig s = scheme_preset(m.choice("preset", Preset::Modern), dimension);
   s.kernel = m.choice("kernel", s.kernel);
 

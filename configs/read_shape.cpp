@@ -21,11 +21,13 @@ ShapeConfig read_shape(const Field& field, int dimension) {
   const Field type = m.required("type");
   s.type = type.choice<ShapeType>();
   const std::string name(enum_name(s.type));
-  const bool two_d = s.type == ShapeType::Circle || s.type == ShapeType::Wedge ||
-                     s.type == ShapeType::Polygon;
+  const bool two_d =
+      s.type == ShapeType::Circle || s.type == ShapeType::Wedge || s.type == ShapeType::Polygon;
   const bool three_d = s.type == ShapeType::Sphere || s.type == ShapeType::Cylinder;
-  if (dimension == 2 && three_d) type.fail("shape '" + name + "' is 3D only (2D shapes: box, circle, wedge, polygon)");
-  if (dimension == 3 && two_d) type.fail("shape '" + name + "' is 2D only (3D shapes: box, sphere, cylinder)");
+  if (dimension == 2 && three_d)
+    type.fail("shape '" + name + "' is 3D only (2D shapes: box, circle, wedge, polygon)");
+  if (dimension == 3 && two_d)
+    type.fail("shape '" + name + "' is 2D only (3D shapes: box, sphere, cylinder)");
 
   const std::string why = "a " + name + " shape";
   switch (s.type) {
@@ -52,7 +54,8 @@ ShapeConfig read_shape(const Field& field, int dimension) {
       s.breadth = positive(m, "breadth");
       const Field deadrise = m.required("deadrise_deg");
       s.deadrise_deg = deadrise.real();
-      deadrise.require(s.deadrise_deg > 0 && s.deadrise_deg < 90, "must be between 0 and 90 degrees");
+      deadrise.require(s.deadrise_deg > 0 && s.deadrise_deg < 90,
+                       "must be between 0 and 90 degrees");
       break;
     }
     case ShapeType::Polygon: {

@@ -14,11 +14,10 @@
 //   counter-clockwise rate w).
 #pragma once
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "configs/config_enums.h"
 #include "sph/real.h"
@@ -41,19 +40,20 @@ struct FluidBlock {
   // Box: its corners. Polygon: the bounding box of `points`.
   Vec3 min = Vec3::Zero();
   Vec3 max = Vec3::Zero();
-  std::vector<Vec3> points;        // polygon (2D only), (x, 0, z), as written
-  Vec3 velocity = Vec3::Zero();    // initial velocity of the block's particles
+  std::vector<Vec3> points;      // polygon (2D only), (x, 0, z), as written
+  Vec3 velocity = Vec3::Zero();  // initial velocity of the block's particles
 };
 
 struct FluidConfig {
-  Real density = 1000;     // rest density rho0, kg/m^3
-  Real dp = 0;             // particle spacing, required, > 0
+  Real density = 1000;  // rest density rho0, kg/m^3
+  Real dp = 0;          // particle spacing, required, > 0
   // Numerical sound speed c0 (m/s). Always filled: when sound_speed_auto the
   // loader derives c0 = 10 * max(sqrt(2 |g| H_max), largest body or fluid
-  // speed at start), H_max = highest block top above the tank floor.
+  // speed, see configs/scene_resolve.h), H_max = highest block top above the
+  // tank floor. Use this value; there is nothing left to derive.
   Real sound_speed = 0;
   bool sound_speed_auto = true;
-  Real gamma = 7;          // Tait exponent
+  Real gamma = 7;                  // Tait exponent
   std::vector<FluidBlock> blocks;  // at least one
 };
 
@@ -83,10 +83,10 @@ struct DomainConfig {
 
 struct ViscosityConfig {
   ViscosityModel model = ViscosityModel::Artificial;
-  Real alpha = 0.01;    // artificial viscosity coefficient
-  Real nu = 1e-6;       // kinematic viscosity (laminar, laminar_sps), m^2/s
-  Real sps_cs = 0.12;   // Smagorinsky constant
-  Real sps_ci = 0.0066; // SPS isotropic constant C_I
+  Real alpha = 0.01;     // artificial viscosity coefficient
+  Real nu = 1e-6;        // kinematic viscosity (laminar, laminar_sps), m^2/s
+  Real sps_cs = 0.12;    // Smagorinsky constant
+  Real sps_ci = 0.0066;  // SPS isotropic constant C_I
 };
 
 struct DensityDiffusionConfig {
@@ -151,19 +151,19 @@ struct ShapeConfig {
   std::vector<Vec3> points;  // polygon (2D), (x, 0, z)
 };
 
-// One row of a prescribed-motion table; linear in between rows, the last row
-// held after the table ends.
+// One row of a prescribed-motion table: the velocity of the centre of mass
+// at time t; linear in between rows, the end rows held outside the table.
 struct VelocitySample {
   Real t = 0;
   Vec3 velocity = Vec3::Zero();
-  Vec3 angular_velocity = Vec3::Zero();
 };
 
-// constant: velocity = BodyConfig::velocity, angular_velocity likewise.
-// sinusoid: displacement from the start position is
-//   amplitude * (sin(w t + phase) - sin(phase)), w = 2 pi / period,
-//   so velocity(t) = BodyConfig::velocity + w * amplitude * cos(w t + phase).
-// table: velocity and angular velocity from `table`.
+// The centre of mass moves as below; the body turns at the constant
+// BodyConfig::angular_velocity in every case.
+// constant: velocity = BodyConfig::velocity.
+// sinusoid: displacement from `position` = amplitude * sin(2 pi t / period + phase)
+//   (BodyConfig::velocity is zero: the loader refuses one).
+// table: velocity from `table` (BodyConfig::velocity is zero).
 struct PrescribedMotionConfig {
   PrescribedType type = PrescribedType::Constant;
   Vec3 amplitude = Vec3::Zero();  // m
@@ -184,15 +184,15 @@ struct ContactConfig {
 
 struct ShellConfig {
   // Default: lattice for the paper preset, surface for modern.
-  ShellPlacement placement = ShellPlacement::Surface;
+  ShellPlacementKind placement = ShellPlacementKind::Surface;
   int layers = 0;  // resolved like the tank's
 };
 
 struct BodyConfig {
   std::string name;
   ShapeConfig shape;
-  Vec3 position = Vec3::Zero();  // world position of the centre of mass
-  Real angle_deg = 0;            // 2D: as given (counter-clockwise); 3D: 0
+  Vec3 position = Vec3::Zero();         // world position of the centre of mass
+  Real angle_deg = 0;                   // 2D: as given (counter-clockwise); 3D: 0
   Quat orientation = Quat::Identity();  // resolved in 2D and 3D
   // Both filled: the one not given is derived from the shape's exact area
   // (2D, per metre) or volume (3D). mass_given says which one was input.
@@ -204,7 +204,7 @@ struct BodyConfig {
   // About the centre of mass, body axes. Only when given: 2D gives I_yy per
   // metre (stored at (1,1), the rest zero); 3D a full symmetric matrix.
   std::optional<Mat3> inertia;
-  MotionKind motion = MotionKind::Free;
+  MotionChoice motion = MotionChoice::Free;
   Vec3 velocity = Vec3::Zero();          // initial (free) or constant part (prescribed)
   Vec3 angular_velocity = Vec3::Zero();  // world, rad/s
   PrescribedMotionConfig prescribed;
@@ -221,8 +221,8 @@ struct MooringConfig {
   std::string body;
   Vec3 anchor = Vec3::Zero();    // world
   Vec3 fairlead = Vec3::Zero();  // on the body, in its shape coordinates
-  MooringLaw law = MooringLaw::Bilinear;
-  Real k1 = 0, k2 = 0, d1 = 0;   // N/m (per metre of depth in 2D), m
+  MooringLawChoice law = MooringLawChoice::Bilinear;
+  Real k1 = 0, k2 = 0, d1 = 0;  // N/m (per metre of depth in 2D), m
   Real rest_length = 0;
   Real damping = 0;  // N s/m along the line
   bool two_sided = false;
@@ -243,9 +243,9 @@ struct JointConfig {
 };
 
 struct CouplingConfig {
-  int interval_steps = 1;  // fluid steps per body advance (paper preset: 10)
+  int interval_steps = 1;                     // fluid steps per body advance (paper preset: 10)
   ForceMethod force = ForceMethod::Pairwise;  // paper preset: pressure_integration
-  int body_substeps = 1;  // body-engine steps per coupling interval
+  int body_substeps = 1;                      // body-engine steps per coupling interval
   BodyEngineKind engine = BodyEngineKind::Bullet;
 };
 
@@ -275,6 +275,8 @@ struct SceneConfig {
 };
 
 // h = h_over_dp * dp.
-inline Real smoothing_length(const SceneConfig& s) { return s.scheme.h_over_dp * s.fluid.dp; }
+inline Real smoothing_length(const SceneConfig& s) {
+  return s.scheme.h_over_dp * s.fluid.dp;
+}
 
 }  // namespace floatsph

@@ -1,10 +1,10 @@
 #include "configs/scene_loader.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 #include "configs/scene_overrides.h"
 #include "configs/scene_resolve.h"
@@ -25,7 +25,8 @@ YAML::Node parse(const std::string& text, const std::string& source_name) {
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
-    const std::string column = e.mark.is_null() ? "" : " (column " + std::to_string(e.mark.column + 1) + ")";
+    const std::string column =
+        e.mark.is_null() ? "" : " (column " + std::to_string(e.mark.column + 1) + ")";
     throw ConfigError(source_name, line, "", "malformed YAML: " + e.msg + column, false);
   } catch (const YAML::Exception& e) {
     throw ConfigError(source_name, 0, "", std::string("malformed YAML: ") + e.what(), false);
@@ -35,7 +36,8 @@ YAML::Node parse(const std::string& text, const std::string& source_name) {
 SceneConfig read_scene(const YAML::Node& root, SourceMap& source, const std::string& default_name) {
   Field top(root, "", source);
   if (root.IsNull() || (root.IsMap() && root.size() == 0)) {
-    throw ConfigError(source.file(), 0, "", "the scene is empty (expected a map of scene keys)", false);
+    throw ConfigError(source.file(), 0, "", "the scene is empty (expected a map of scene keys)",
+                      false);
   }
   MapReader m(top, {"name", "dimension", "gravity", "time", "fluid", "domain", "scheme", "probes",
                     "output", "bodies", "moorings", "joints", "coupling", "collisions"});
@@ -86,8 +88,8 @@ SceneConfig load_scene(const std::string& path, const std::vector<std::string>& 
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const bool exists = std::filesystem::exists(path, ec);
-    throw ConfigError(path, 0, "",
-                      exists ? "cannot read the scene file" : "no such scene file", false);
+    throw ConfigError(path, 0, "", exists ? "cannot read the scene file" : "no such scene file",
+                      false);
   }
   std::ostringstream text;
   text << in.rdbuf();

@@ -41,6 +41,15 @@ YAML::Node unmarked_copy(const YAML::Node& node) {
   }
 }
 
+// Short forms a scene may use for a map ("scheme: paper" for
+// "scheme: {preset: paper}"): the key the lone value stands for.
+const char* shorthand_key(const std::string& key) {
+  if (key == "scheme") return "preset";
+  if (key == "viscosity" || key == "density_diffusion") return "model";
+  if (key == "xsph" || key == "tensile_correction" || key == "collisions") return "enabled";
+  return nullptr;
+}
+
 std::string step_text(const std::string& so_far, const KeyStep& step) {
   if (step.is_index && step.key.empty()) return so_far + "[" + std::to_string(step.index) + "]";
   return so_far.empty() ? step.key : so_far + "." + step.key;
@@ -73,10 +82,12 @@ void apply_one(YAML::Node& root, const std::string& text, const std::string& fil
     const bool last = i + 1 == steps.size();
     const std::string here = step_text(so_far, step);
     if (current.IsSequence()) {
-      if (!step.is_index) fail(file, here, so_far + " is a list; use an index such as " + so_far + "[0]");
+      if (!step.is_index)
+        fail(file, here, so_far + " is a list; use an index such as " + so_far + "[0]");
       if (step.index >= current.size()) {
-        fail(file, here, "index " + std::to_string(step.index) + " is out of range (" + so_far +
-                             " has " + std::to_string(current.size()) + " entries)");
+        fail(file, here,
+             "index " + std::to_string(step.index) + " is out of range (" + so_far + " has " +
+                 std::to_string(current.size()) + " entries)");
       }
       if (last) {
         current[step.index] = unmarked_copy(value);
@@ -92,8 +103,15 @@ void apply_one(YAML::Node& root, const std::string& text, const std::string& fil
       if (last) {
         current[step.key] = unmarked_copy(value);
       } else {
-        if (!current[step.key]) current[step.key] = YAML::Node(YAML::NodeType::Map);
         YAML::Node next = current[step.key];
+        if (!next) {
+          current[step.key] = YAML::Node(YAML::NodeType::Map);
+        } else if (next.IsScalar() && shorthand_key(step.key)) {
+          YAML::Node expanded(YAML::NodeType::Map);
+          expanded[shorthand_key(step.key)] = unmarked_copy(next);
+          current[step.key] = expanded;
+        }
+        next.reset(current[step.key]);
         current.reset(next);
       }
     } else {
@@ -119,12 +137,18 @@ std::vector<KeyStep> parse_key_path(const std::string& path, const std::string& 
   while (i < path.size()) {
     const char c = path[i];
     if (c == '.') {
-      if (!key.empty()) flush();
-      else if (steps.empty() || i + 1 == path.size()) bad("empty key");
+      if (!key.empty()) {
+        flush();
+      } else if (i == 0 || path[i - 1] != ']') {
+        bad("empty key");
+      }
+      if (i + 1 == path.size()) bad("empty key at the end");
       ++i;
     } else if (c == '[') {
-      if (!key.empty()) flush();
-      else if (steps.empty()) bad("'[' must follow a key");
+      if (!key.empty())
+        flush();
+      else if (steps.empty())
+        bad("'[' must follow a key");
       const auto close = path.find(']', i);
       if (close == std::string::npos) bad("missing ']'");
       const std::string digits = path.substr(i + 1, close - i - 1);

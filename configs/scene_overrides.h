@@ -2,10 +2,10 @@
 // read. Internal to configs/.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace floatsph {
 

@@ -2,11 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "configs/shape_geometry.h"
 
 namespace floatsph {
+
+namespace {
+
+Real fluid_top(const SceneConfig& scene) {
+  Real top = -std::numeric_limits<Real>::infinity();
+  for (const auto& block : scene.fluid.blocks) top = std::max(top, block.max.z());
+  return top;
+}
+
+}  // namespace
 
 int kernel_support_layers(const SchemeConfig& scheme) {
   return static_cast<int>(std::ceil(2 * scheme.h_over_dp - 1e-9));
@@ -16,18 +27,21 @@ Real largest_start_speed(const SceneConfig& scene) {
   Real speed = 0;
   for (const auto& block : scene.fluid.blocks) speed = std::max(speed, block.velocity.norm());
   for (const auto& body : scene.bodies) {
-    if (body.motion == MotionKind::Fixed) continue;
+    if (body.motion == MotionChoice::Fixed) continue;
     const Real reach = body_reach(body);
     Real v = body.velocity.norm() + body.angular_velocity.norm() * reach;
     const auto& p = body.prescribed;
-    if (body.motion == MotionKind::Prescribed && p.type == PrescribedType::Sinusoid) {
+    if (body.motion == MotionChoice::Prescribed && p.type == PrescribedType::Sinusoid) {
       v += 2 * std::numbers::pi_v<Real> / p.period * p.amplitude.norm();
     }
-    if (body.motion == MotionKind::Prescribed && p.type == PrescribedType::Table) {
-      v = 0;
-      for (const auto& row : p.table) {
-        v = std::max(v, row.velocity.norm() + row.angular_velocity.norm() * reach);
-      }
+    if (body.motion == MotionChoice::Prescribed && p.type == PrescribedType::Table) {
+      for (const auto& row : p.table)
+        v = std::max(v, row.velocity.norm() + body.angular_velocity.norm() * reach);
+    }
+    if (body.motion == MotionChoice::Free) {
+      // A body above the water falls onto it.
+      const Real drop = std::max<Real>(body.position.z() - fluid_top(scene), 0);
+      v = std::max(v, std::sqrt(body.velocity.squaredNorm() + 2 * scene.gravity.norm() * drop));
     }
     speed = std::max(speed, v);
   }

@@ -10,9 +10,10 @@ namespace floatsph {
 // ceil(2 h_over_dp).
 int kernel_support_layers(const SchemeConfig& scheme);
 
-// The fastest speed the scene starts with: fluid blocks' initial velocities,
-// moving bodies' velocity plus |omega| times their reach, sinusoid and table
-// peaks.
+// The fastest speed the scene starts with or soon reaches: fluid blocks'
+// initial velocities; moving bodies' velocity plus |omega| times their reach,
+// sinusoid and table peaks; free bodies falling from their centre of mass
+// onto the highest fluid block top.
 Real largest_start_speed(const SceneConfig& scene);
 
 // c0 = 10 max(sqrt(2 |g| H_max), largest_start_speed), H_max the highest

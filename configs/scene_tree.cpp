@@ -82,7 +82,8 @@ OutValue scheme_tree(const SchemeConfig& s, const SceneConfig& scene, const Ctx&
                                    .add("delta", num(s.density_diffusion.delta)));
   out.add("boundary", choice(s.boundary)).add("integrator", choice(s.integrator));
   out.add("cfl", num(s.cfl));
-  out.add("xsph", OutValue::map().add("enabled", flag(s.xsph.enabled)).add("epsilon", num(s.xsph.epsilon)));
+  out.add("xsph",
+          OutValue::map().add("enabled", flag(s.xsph.enabled)).add("epsilon", num(s.xsph.epsilon)));
   out.add("shepard_every", count(s.shepard_every));
   out.add("tensile_correction", OutValue::map()
                                     .add("enabled", flag(s.tensile_correction.enabled))

@@ -28,7 +28,8 @@ OutValue shape_tree(const ShapeConfig& s, const Ctx& c) {
 }
 
 OutValue quaternion_tree(const Quat& q) {
-  OutValue wxyz = OutValue::list().push(num(q.w())).push(num(q.x())).push(num(q.y())).push(num(q.z()));
+  OutValue wxyz =
+      OutValue::list().push(num(q.w())).push(num(q.x())).push(num(q.y())).push(num(q.z()));
   return OutValue::map().add("quaternion", std::move(wxyz));
 }
 
@@ -42,18 +43,15 @@ OutValue inertia_tree(const Mat3& m, const Ctx& c) {
 OutValue prescribed_tree(const PrescribedMotionConfig& p, const Ctx& c) {
   OutValue out = OutValue::map().add("type", choice(p.type));
   if (p.type == PrescribedType::Sinusoid) {
-    out.add("amplitude", vec(p.amplitude, c)).add("period", num(p.period)).add("phase", num(p.phase));
+    out.add("amplitude", vec(p.amplitude, c))
+        .add("period", num(p.period))
+        .add("phase", num(p.phase));
   } else if (p.type == PrescribedType::Table) {
     OutValue rows = OutValue::list();
     for (const auto& r : p.table) {
       OutValue row = OutValue::list().push(num(r.t));
       const OutValue velocity = vec(r.velocity, c);
       for (const auto& v : velocity.items()) row.push(v);
-      if (c.dim == 2) {
-        row.push(num(-r.angular_velocity.y()));
-      } else {
-        for (int i = 0; i < 3; ++i) row.push(num(r.angular_velocity[i]));
-      }
       rows.push(std::move(row));
     }
     out.add("table", std::move(rows));
@@ -74,7 +72,9 @@ OutValue dofs_tree(const DofMask& d, const Ctx& c) {
 
 OutValue body_tree(const BodyConfig& b, const Ctx& c) {
   OutValue out = OutValue::map();
-  out.add("name", txt(b.name)).add("shape", shape_tree(b.shape, c)).add("position", vec(b.position, c));
+  out.add("name", txt(b.name))
+      .add("shape", shape_tree(b.shape, c))
+      .add("position", vec(b.position, c));
   if (c.dim == 2) {
     out.add("angle_deg", num(b.angle_deg));
     if (c.resolved) out.add("orientation", quaternion_tree(b.orientation));
@@ -88,11 +88,10 @@ OutValue body_tree(const BodyConfig& b, const Ctx& c) {
   if (c.resolved) out.add("center_of_mass_given", flag(b.center_of_mass_given));
   if (b.inertia) out.add("inertia", inertia_tree(*b.inertia, c));
   out.add("motion", choice(b.motion));
-  const bool from_table =
-      b.motion == MotionKind::Prescribed && b.prescribed.type == PrescribedType::Table;
-  if (c.resolved || !from_table) {
-    out.add("velocity", vec(b.velocity, c)).add("angular_velocity", angular(b.angular_velocity, c));
-  }
+  const bool no_velocity_key =
+      b.motion == MotionChoice::Prescribed && b.prescribed.type != PrescribedType::Constant;
+  if (c.resolved || !no_velocity_key) out.add("velocity", vec(b.velocity, c));
+  out.add("angular_velocity", angular(b.angular_velocity, c));
   out.add("prescribed", prescribed_tree(b.prescribed, c));
   out.add("dofs", dofs_tree(b.dofs, c));
   out.add("contact", OutValue::map()
@@ -119,7 +118,7 @@ OutValue moorings_tree(const SceneConfig& s, const Ctx& c) {
     line.add("name", txt(m.name)).add("body", txt(m.body));
     line.add("anchor", vec(m.anchor, c)).add("fairlead", vec(m.fairlead, c));
     line.add("law", choice(m.law)).add("k1", num(m.k1));
-    if (m.law != MooringLaw::Linear) line.add("k2", num(m.k2)).add("d1", num(m.d1));
+    if (m.law != MooringLawChoice::Linear) line.add("k2", num(m.k2)).add("d1", num(m.d1));
     line.add("rest_length", num(m.rest_length)).add("damping", num(m.damping));
     line.add("two_sided", flag(m.two_sided));
     out.push(std::move(line));

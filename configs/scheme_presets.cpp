@@ -46,8 +46,8 @@ CouplingConfig coupling_preset(Preset preset) {
   return c;
 }
 
-ShellPlacement shell_placement_preset(Preset preset) {
-  return preset == Preset::Paper ? ShellPlacement::Lattice : ShellPlacement::Surface;
+ShellPlacementKind shell_placement_preset(Preset preset) {
+  return preset == Preset::Paper ? ShellPlacementKind::Lattice : ShellPlacementKind::Surface;
 }
 
 }  // namespace floatsph

@@ -31,7 +31,8 @@ std::vector<Vec3> outline(const ShapeConfig& s) {
     case ShapeType::Sphere:
     case ShapeType::Cylinder: {
       const Real r = s.radius;
-      const Real hy = s.type == ShapeType::Circle ? 0.0 : (s.type == ShapeType::Sphere ? r : 0.5 * s.length);
+      const Real hy =
+          s.type == ShapeType::Circle ? 0.0 : (s.type == ShapeType::Sphere ? r : 0.5 * s.length);
       std::vector<Vec3> out;
       for (int i = 0; i < 8; ++i) {
         out.emplace_back((i & 1) ? r : -r, (i & 2) ? hy : -hy, (i & 4) ? r : -r);
@@ -134,7 +135,8 @@ void body_world_bounds(const BodyConfig& body, int dimension, Vec3& lo, Vec3& hi
 
 Real body_reach(const BodyConfig& body) {
   Real reach = 0;
-  for (const Vec3& p : outline(body.shape)) reach = std::max(reach, (p - body.center_of_mass).norm());
+  for (const Vec3& p : outline(body.shape))
+    reach = std::max(reach, (p - body.center_of_mass).norm());
   return reach;
 }
 

@@ -15,10 +15,18 @@ struct Ctx {
   bool resolved;  // TreeMode::Resolved
 };
 
-inline OutValue num(Real v) { return OutValue::number(v); }
-inline OutValue txt(std::string_view v) { return OutValue::text(std::string(v)); }
-inline OutValue flag(bool v) { return OutValue::boolean(v); }
-inline OutValue count(long long v) { return OutValue::integer(v); }
+inline OutValue num(Real v) {
+  return OutValue::number(v);
+}
+inline OutValue txt(std::string_view v) {
+  return OutValue::text(std::string(v));
+}
+inline OutValue flag(bool v) {
+  return OutValue::boolean(v);
+}
+inline OutValue count(long long v) {
+  return OutValue::integer(v);
+}
 
 template <class E>
 OutValue choice(E v) {
@@ -45,7 +53,9 @@ inline OutValue points(const std::vector<Vec3>& pts, const Ctx& c) {
 }
 
 // 2D: the counter-clockwise rate w of (0, -w, 0); 3D: the vector.
-inline OutValue angular(const Vec3& w, const Ctx& c) { return c.dim == 2 ? num(-w.y()) : vec3(w); }
+inline OutValue angular(const Vec3& w, const Ctx& c) {
+  return c.dim == 2 ? num(-w.y()) : vec3(w);
+}
 
 OutValue bodies_tree(const SceneConfig& scene, const Ctx& c);
 OutValue moorings_tree(const SceneConfig& scene, const Ctx& c);

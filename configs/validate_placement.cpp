@@ -111,7 +111,8 @@ void check_bodies(const SceneConfig& s, const SourceMap& src) {
     const BodyConfig& b = s.bodies[i];
     Vec3 lo, hi;
     body_world_bounds(b, s.dimension, lo, hi);
-    const std::string out = outside_tank(s, lo, hi, s.fluid.dp * (1 + 1e-9), s.domain.tank.open_top);
+    const std::string out =
+        outside_tank(s, lo, hi, s.fluid.dp * (1 + 1e-9), s.domain.tank.open_top);
     if (!out.empty()) {
       src.fail("bodies[" + std::to_string(i) + "].position",
                "body '" + b.name + "' reaches outside the domain (" + out + ")");

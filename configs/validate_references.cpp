@@ -48,8 +48,8 @@ void validate_references(const SceneConfig& s, const SourceMap& src) {
   std::vector<std::string> bodies;
   for (const auto& b : s.bodies) bodies.push_back(b.name);
   for (std::size_t i = 0; i < s.moorings.size(); ++i) {
-    check_body_name(s.moorings[i].body, bodies, false,
-                    "moorings[" + std::to_string(i) + "].body", src);
+    check_body_name(s.moorings[i].body, bodies, false, "moorings[" + std::to_string(i) + "].body",
+                    src);
   }
   for (std::size_t i = 0; i < s.joints.size(); ++i) {
     const JointConfig& j = s.joints[i];

@@ -96,9 +96,8 @@ std::vector<Real> Field::numbers() const {
 
 Vec3 Field::point(int dimension) const {
   const char* form = dimension == 2 ? "[x, z]" : "[x, y, z]";
-  const std::string expected =
-      std::string("expected ") + form + " (" + std::to_string(dimension) + " numbers in " +
-      std::to_string(dimension) + "D)";
+  const std::string expected = std::string("expected ") + form + " (" + std::to_string(dimension) +
+                               " numbers in " + std::to_string(dimension) + "D)";
   if (!is_sequence()) fail(expected + " (got " + shown() + ")");
   if (static_cast<int>(node_.size()) != dimension) {
     fail(expected + ", got " + std::to_string(node_.size()) + " entries " + shown());
@@ -129,7 +128,8 @@ MapReader::MapReader(const Field& self, std::vector<std::string> allowed) : self
     const YAML::Node key_node = it->first;
     if (!key_node.IsScalar()) {
       Field(key_node, self_.path(), self_.source())
-          .fail("keys must be plain names (got " + Field(key_node, "", self_.source()).shown() + ")");
+          .fail("keys must be plain names (got " + Field(key_node, "", self_.source()).shown() +
+                ")");
     }
     const std::string key = key_node.Scalar();
     const std::string key_path = self_.path().empty() ? key : self_.path() + "." + key;
@@ -165,7 +165,9 @@ const MapReader::Entry* MapReader::entry(std::string_view key) const {
   return nullptr;
 }
 
-bool MapReader::has(std::string_view key) const { return entry(key) != nullptr; }
+bool MapReader::has(std::string_view key) const {
+  return entry(key) != nullptr;
+}
 
 std::optional<Field> MapReader::find(std::string_view key) const {
   const Entry* e = entry(key);
@@ -186,8 +188,7 @@ Field MapReader::required(std::string_view key) const {
   const std::string k(key);
   const std::string path = self_.path().empty() ? k : self_.path() + "." + k;
   throw ConfigError(self_.source().file(), self_.line(), path,
-                    "missing required key '" + k + "' " + where(), false,
-                    self_.from_override());
+                    "missing required key '" + k + "' " + where(), false, self_.from_override());
 }
 
 Real MapReader::real(std::string_view key, Real fallback) const {
@@ -220,8 +221,8 @@ void MapReader::only(const std::vector<std::string>& used, const std::string& wh
     bool ok = false;
     for (const auto& u : used) ok = ok || u == e.key;
     if (!ok) {
-      find(e.key)->fail("key '" + e.key + "' does not apply to " + why + " (it takes: " +
-                        join_words(used) + ")");
+      find(e.key)->fail("key '" + e.key + "' does not apply to " + why +
+                        " (it takes: " + join_words(used) + ")");
     }
   }
 }

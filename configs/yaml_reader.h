@@ -3,12 +3,12 @@
 // configs/ (the only place that includes yaml-cpp).
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "configs/config_enums.h"
 #include "configs/edit_distance.h"
@@ -117,7 +117,8 @@ class MapReader {
 
 template <class E>
 E Field::choice() const {
-  if (!is_scalar()) fail("expected one of " + join_words(enum_names<E>()) + " (got " + shown() + ")");
+  if (!is_scalar())
+    fail("expected one of " + join_words(enum_names<E>()) + " (got " + shown() + ")");
   const std::string value = node_.Scalar();
   if (auto v = enum_from_name<E>(value)) return *v;
   fail_choice(*this, value, enum_names<E>());

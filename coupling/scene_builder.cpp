@@ -48,21 +48,9 @@ void fluid_vertical_extent(const SceneConfig& s, Real& lo, Real& hi) {
 }  // namespace
 
 Real resolve_sound_speed(const SceneConfig& s) {
-  if (!s.fluid.sound_speed_auto) return s.fluid.sound_speed;
-  Real lo, hi;
-  fluid_vertical_extent(s, lo, hi);
-  const Real g = s.gravity.norm();
-  Real v = std::sqrt(2.0 * g * std::max(hi - lo, 0.0));
-  for (const auto& b : s.fluid.blocks) v = std::max(v, b.velocity.norm());
-  for (const auto& b : s.bodies) {
-    v = std::max(v, b.velocity.norm());
-    // A body above the water falls onto it: count its free-fall speed.
-    if (b.motion == MotionKind::Free && g > 0.0)
-      v = std::max(v, std::sqrt(b.velocity.squaredNorm() + 2.0 * g * std::max(b.position[2] - lo, 0.0)));
-    if (b.motion == MotionKind::Prescribed)
-      for (const auto& row : b.prescribed.table) v = std::max(v, row.velocity.norm());
-  }
-  return 10.0 * std::max(v, 1e-3);
+  // The loader resolves `sound_speed: auto` (configs/scene_resolve), so the
+  // value written to summary.json is the one the run uses.
+  return s.fluid.sound_speed;
 }
 
 Real estimated_first_dt(const SceneConfig& s) {

@@ -25,8 +25,7 @@ struct FluidSetup {
 template <int Dim>
 SchemeOptions<Dim> scheme_options_from(const SceneConfig& scene);
 
-// Speed of sound: the scene's number, or 10 x the largest expected flow
-// speed (sqrt(2 g H) of the deepest fluid, body and initial fluid speeds).
+// Speed of sound c0 of the scene (already resolved from `auto` by the loader).
 Real resolve_sound_speed(const SceneConfig& scene);
 
 // First time step before any force is known: CFL x min(h / c0, sqrt(h / |g|)).

@@ -39,7 +39,8 @@ struct FourtakasDiffusion {
   template <int Dim>
   Real rate(const PairGeometry<Dim>& g, Real m_b, const Vec<Dim>& gravity) const {
     const Real x = rho0_over_B * gravity.dot(g.r);
-    const Real hydro = rho0 * x * inv_gamma * (1.0 + 0.5 * (inv_gamma - 1.0) * x);
+    // rho^H_a - rho^H_b = -rho0 ((1 - x)^(1/gamma) - 1), expanded about p_a = 0 as published.
+    const Real hydro = rho0 * x * inv_gamma * (1.0 - 0.5 * (inv_gamma - 1.0) * x);
     return coeff * (g.rho_a - g.rho_b - hydro) * g.r2 * g.F / (g.r2 + eta2) * (m_b / g.rho_b);
   }
 };

@@ -49,7 +49,7 @@ Real FluidSolver<Dim>::stable_dt() const {
   Real dt_cv = h / (opt_.c0 + d_.max_mu);
   Real dt = std::min(dt_f, dt_cv);
   if (opt_.viscosity == ViscosityType::Laminar || opt_.viscosity == ViscosityType::LaminarSps)
-    dt = std::min(dt, 0.125 * h * h / opt_.nu / opt_.cfl);
+    dt = std::min(dt, 0.125 * h * h / opt_.nu);
   return opt_.cfl * dt;
 }
 

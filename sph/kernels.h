@@ -17,16 +17,17 @@ template <int Dim>
 struct CubicSpline {
   static constexpr KernelType type = KernelType::CubicSpline;
   static constexpr const char* name = "cubic_spline";
-  Real h, inv_h, alpha, alpha_over_h2;
+  Real h, inv_h, two_h, alpha, alpha_over_h2;
 
-  explicit CubicSpline(Real h_) : h(h_), inv_h(1.0 / h_) {
+  explicit CubicSpline(Real h_) : h(h_), inv_h(1.0 / h_), two_h(2.0 * h_) {
     alpha = (Dim == 2) ? 10.0 / (7.0 * std::numbers::pi * h * h)
                        : 1.0 / (std::numbers::pi * h * h * h);
     alpha_over_h2 = alpha * inv_h * inv_h;
   }
-  Real support() const { return 2.0 * h; }
+  Real support() const { return two_h; }
 
   Real W(Real r) const {
+    if (r >= two_h) return 0.0;
     const Real q = r * inv_h;
     if (q < 1.0) return alpha * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
     if (q < 2.0) {
@@ -37,6 +38,7 @@ struct CubicSpline {
   }
 
   Real grad_factor(Real r) const {
+    if (r >= two_h) return 0.0;
     const Real q = r * inv_h;
     if (q < 1.0) return alpha_over_h2 * (-3.0 + 2.25 * q);
     if (q < 2.0) {
@@ -52,26 +54,26 @@ template <int Dim>
 struct WendlandC2 {
   static constexpr KernelType type = KernelType::WendlandC2;
   static constexpr const char* name = "wendland_c2";
-  Real h, inv_h, alpha, grad_coeff;
+  Real h, inv_h, two_h, alpha, grad_coeff;
 
-  explicit WendlandC2(Real h_) : h(h_), inv_h(1.0 / h_) {
+  explicit WendlandC2(Real h_) : h(h_), inv_h(1.0 / h_), two_h(2.0 * h_) {
     alpha = (Dim == 2) ? 7.0 / (4.0 * std::numbers::pi * h * h)
                        : 21.0 / (16.0 * std::numbers::pi * h * h * h);
     grad_coeff = -5.0 * alpha * inv_h * inv_h;
   }
-  Real support() const { return 2.0 * h; }
+  Real support() const { return two_h; }
 
   Real W(Real r) const {
-    const Real q = r * inv_h;
-    if (q >= 2.0) return 0.0;
+    if (r >= two_h) return 0.0;
+    const Real q = std::min(r * inv_h, 2.0);
     const Real t = 1.0 - 0.5 * q;
     const Real t2 = t * t;
     return alpha * t2 * t2 * (2.0 * q + 1.0);
   }
 
   Real grad_factor(Real r) const {
-    const Real q = r * inv_h;
-    if (q >= 2.0) return 0.0;
+    if (r >= two_h) return 0.0;
+    const Real q = std::min(r * inv_h, 2.0);
     const Real t = 1.0 - 0.5 * q;
     return grad_coeff * t * t * t;
   }

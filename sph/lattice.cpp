@@ -89,7 +89,8 @@ std::size_t add_tank_walls(ParticleSet<Dim>& ps, const Lattice<Dim>& lat, const 
   // half a spacing from the first layer, like the fluid nodes.
   for_each_node(lat, outer_lo, outer_hi, [&](const Vec<Dim>& x) {
     bool inside = true;
-    for (int d = 0; d < Dim; ++d) inside = inside && x[d] > lo[d] && x[d] < hi[d];
+    // A node on an interior face (within round-off) belongs to the fluid side.
+    for (int d = 0; d < Dim; ++d) inside = inside && x[d] > lo[d] - kTol && x[d] < hi[d] + kTol;
     if (inside) return;
     // Outward normal: towards the nearest interior face, summed at corners.
     Vec<Dim> n = Vec<Dim>::Zero();
@@ -157,9 +158,11 @@ void set_hydrostatic_density(ParticleSet<Dim>& ps, const TaitEquationOfState& eo
   // Free surface of each lattice column: the top fluid particle + dp/2.
   using Key = std::array<long, 2>;
   std::map<Key, Real> surface;
+  // Keys at half-spacing resolution: lattice columns (i + 1/2) dp apart by
+  // 2, never on a rounding tie; neighbouring columns are searched below.
   auto key_of = [&](const Vec<Dim>& x) {
-    Key k{std::lround(x[0] / dp), 0};
-    if constexpr (Dim == 3) k[1] = std::lround(x[1] / dp);
+    Key k{std::lround(x[0] / (0.5 * dp)), 0};
+    if constexpr (Dim == 3) k[1] = std::lround(x[1] / (0.5 * dp));
     return k;
   };
   for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -173,7 +176,7 @@ void set_hydrostatic_density(ParticleSet<Dim>& ps, const TaitEquationOfState& eo
     Key k = key_of(ps.position[i]);
     auto it = surface.find(k);
     // Wall particles beside the fluid take the surface of the nearest column.
-    for (long off = 1; it == surface.end() && off <= 8; ++off) {
+    for (long off = 1; it == surface.end() && off <= 16; ++off) {
       for (long sx : {-off, off}) {
         Key k2 = k;
         k2[0] += sx;

@@ -48,8 +48,8 @@ TEST(MooringLaw, DampingNeverPushesATensionOnlyLine) {
   MooringLine l = line_with(MooringLaw::Bilinear);
   l.damping = 10;
   EXPECT_DOUBLE_EQ(mooring_tension(l, 0.02, 0.1), 2.0 + 1.0);
-  EXPECT_EQ(mooring_tension(l, 0.02, -1.0), 0.0);   // would be 2 - 10: clipped
-  EXPECT_EQ(mooring_tension(l, -0.01, 5.0), 0.0);   // slack
+  EXPECT_EQ(mooring_tension(l, 0.02, -1.0), 0.0);  // would be 2 - 10: clipped
+  EXPECT_EQ(mooring_tension(l, -0.01, 5.0), 0.0);  // slack
   l.two_sided = true;
   EXPECT_DOUBLE_EQ(mooring_tension(l, 0.02, -1.0), -8.0);
   EXPECT_DOUBLE_EQ(mooring_tension(l, -0.01, 0.5), -1.0 + 5.0);

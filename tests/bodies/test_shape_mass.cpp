@@ -1,8 +1,8 @@
 // Areas, volumes, centroids and inertia of every shape against formulae.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "bodies/shape.h"
 
@@ -65,8 +65,7 @@ TEST(ShapeMass, WedgeIsIsoscelesTriangle) {
 
 TEST(ShapeMass, LShapeEqualsSumOfBoxes) {
   // L made of [0,2]x[0,1] and [0,1]x[1,3].
-  const Shape s = Shape::polygon_2d(
-      {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 3}, {0, 3}});
+  const Shape s = Shape::polygon_2d({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 3}, {0, 3}});
   const Real a1 = 2.0, a2 = 2.0;
   const Vec3 c1(1.0, 0, 0.5), c2(0.5, 0, 2.0);
   EXPECT_NEAR(s.measure(), a1 + a2, 1e-14);
@@ -110,11 +109,11 @@ TEST(ShapeMass, CylinderAlongYAndAlongX) {
   EXPECT_NEAR(y.measure() * rho, m, 1e-12);
   EXPECT_NEAR(y.surface_measure(), 2 * kPi * r * l + 2 * kPi * r * r, 1e-14);
   const Real side = m * (3 * r * r + l * l) / 12.0, spin = 0.5 * m * r * r;
-  expect_mat_near(y.inertia_about_centroid(rho), Vec3(side, spin, side).asDiagonal().toDenseMatrix(),
-                  1e-12);
+  expect_mat_near(y.inertia_about_centroid(rho),
+                  Vec3(side, spin, side).asDiagonal().toDenseMatrix(), 1e-12);
   const Shape x = Shape::cylinder(r, l, Vec3(2, 0, 0));
-  expect_mat_near(x.inertia_about_centroid(rho), Vec3(spin, side, side).asDiagonal().toDenseMatrix(),
-                  1e-12);
+  expect_mat_near(x.inertia_about_centroid(rho),
+                  Vec3(spin, side, side).asDiagonal().toDenseMatrix(), 1e-12);
   const BoundingBox bb = x.bounding_box();
   EXPECT_NEAR(bb.max.x(), 0.5 * l, 1e-15);
   EXPECT_NEAR(bb.max.y(), r, 1e-15);

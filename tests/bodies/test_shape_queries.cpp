@@ -1,8 +1,8 @@
 // Signed distance, inside test and closest surface point.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "bodies/shape.h"
 
@@ -76,7 +76,7 @@ TEST(ShapeQueries, WedgeEdgesAndCorners) {
   const Shape s = Shape::wedge_2d(2.0, 45.0);
   const Real r2 = std::sqrt(2.0);
   EXPECT_NEAR(s.signed_distance(Vec3(0, 0, 0.5)), -0.5 / r2, 1e-15);
-  EXPECT_NEAR(s.signed_distance(Vec3(0, 0, -1)), 1.0, 1e-15);  // below the keel
+  EXPECT_NEAR(s.signed_distance(Vec3(0, 0, -1)), 1.0, 1e-15);   // below the keel
   EXPECT_NEAR(s.signed_distance(Vec3(0, 0, 1.5)), 0.5, 1e-15);  // above the deck
   EXPECT_NEAR(s.signed_distance(Vec3(0.5, 0, 0.5)), 0.0, 1e-15);
   EXPECT_TRUE(s.contains(Vec3(0, 0, 0.9)));
@@ -115,9 +115,12 @@ TEST(ShapeQueries, SignedDistanceIsConsistentWithClosestPoint) {
   // For random points, |p - closest| = |signed distance| and the point sits on
   // the surface (distance 0) for every shape.
   const std::vector<Shape> shapes = {
-      Shape::box_2d(1.0, 0.4),  Shape::circle_2d(0.3), Shape::wedge_2d(0.8, 25),
+      Shape::box_2d(1.0, 0.4),
+      Shape::circle_2d(0.3),
+      Shape::wedge_2d(0.8, 25),
       Shape::polygon_2d({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}),
-      Shape::box_3d(Vec3(1, 0.5, 0.7)), Shape::sphere(0.4),
+      Shape::box_3d(Vec3(1, 0.5, 0.7)),
+      Shape::sphere(0.4),
       Shape::cylinder(0.3, 0.9, Vec3(1, 1, 0))};
   std::srand(1);
   for (const Shape& s : shapes) {

@@ -1,8 +1,8 @@
 // Surface sampling: lengths/areas, spacing, exact outward normals.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "bodies/convex_decomposition.h"
 #include "bodies/shape.h"
@@ -55,8 +55,8 @@ TEST(ShapeSampling, CircleSumsToCircumference) {
   expect_on_surface_outward(s, pts);
   // neighbours evenly spaced
   for (int i = 0; i < n; ++i) {
-    EXPECT_NEAR((pts[i].position - pts[(i + 1) % n].position).norm(),
-                2 * r * std::sin(kPi / n), 1e-14);
+    EXPECT_NEAR((pts[i].position - pts[(i + 1) % n].position).norm(), 2 * r * std::sin(kPi / n),
+                1e-14);
   }
   // a spacing that does not divide still sums to the circumference
   EXPECT_NEAR(total_area(s.sample_surface(0.037)), 2 * kPi * r, 1e-12);
@@ -134,8 +134,8 @@ TEST(ConvexDecomposition, LShapeIntoConvexPieces) {
   }
   EXPECT_NEAR(area, 4.0, 1e-14);
   // A comb with 3 teeth, collinear points included.
-  const Polygon2 comb = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 2}, {2.5, 2}, {2.5, 1}, {1.75, 1},
-                         {1.75, 2}, {1.25, 2}, {1.25, 1}, {0.5, 1}, {0.5, 2}, {0, 2}};
+  const Polygon2 comb = {{0, 0},    {1, 0},    {2, 0},    {3, 0},    {3, 2},   {2.5, 2}, {2.5, 1},
+                         {1.75, 1}, {1.75, 2}, {1.25, 2}, {1.25, 1}, {0.5, 1}, {0.5, 2}, {0, 2}};
   const auto cp = convex_decomposition(comb);
   Real ca = 0;
   for (const auto& p : cp) {
@@ -143,7 +143,7 @@ TEST(ConvexDecomposition, LShapeIntoConvexPieces) {
     ca += polygon_signed_area(p);
   }
   EXPECT_NEAR(ca, polygon_signed_area(comb), 1e-13);
-  EXPECT_LE(cp.size(), 6u);
+  EXPECT_EQ(cp.size(), 4u);  // the base and three teeth
   // A convex polygon stays whole.
   EXPECT_EQ(convex_decomposition({{0, 0}, {1, 0}, {1, 1}, {0, 1}}).size(), 1u);
 }

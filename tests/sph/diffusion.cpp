@@ -9,6 +9,8 @@
 #include "sph/density_diffusion.h"
 #include "sph/equation_of_state.h"
 #include "sph/force_model.h"
+#include "sph/kernels.h"
+#include "sph/neighbor_grid.h"
 #include "sph/lattice.h"
 #include "tests/sph/sph_test_util.h"
 
@@ -185,38 +187,92 @@ TEST(Diffusion, MolteniEulerDecay) {
   EXPECT_NEAR(peak_excess, expected, 0.05 * kAmp);
 }
 
-// The hydrostatic term of Fourtakas against the exact difference of
-// hydrostatic densities, rho0 ((1 + x)^(1/gamma) - 1) with x = rho0 g.r / B.
-TEST(Diffusion, FourtakasHydrostaticTermIsTaitToSecondOrder) {
+// The hydrostatic term of Fourtakas et al. (2019), as in DualSPHysics:
+// D_a = 2 delta h c0 sum_b (rho_b - rho_a - rho^H_ba) r_ab.grad_a W_ab / (r^2 + eta^2) V_b,
+// rho^H_ba = rho0 ((1 + rho0 |g| z_ab / B)^(1/gamma) - 1), z_ab = z_a - z_b.
+// In floatsph's form (rho_a - rho_b - hydro) the hydrostatic term must then be
+// hydro = -rho^H_ba = rho0 x/gamma (1 - (1/gamma - 1) x / 2) + O(x^3), x = rho0 g.r_ab / B.
+// FAILS: sph/density_diffusion.h:42 has (1 + 0.5 (inv_gamma - 1) x): the
+// second-order term has the wrong sign (it expands about p_b = 0 instead of
+// p_a = 0, i.e. it is rho^H_ab with a and b swapped). Off by
+// rho0 (1/gamma)(1/gamma - 1) x^2, ~3e-3 kg/m3 for dz = 3 cm, c0 = 20.
+TEST(Diffusion, FourtakasHydrostaticTermMatchesPublishedForm) {
   FourtakasDiffusion f;
   f.coeff = 1.0;
   f.eta2 = 0.0;
   f.rho0 = 1000.0;
   f.inv_gamma = 1.0 / 7.0;
-  const Real c0 = 20.0;
-  f.rho0_over_B = 7.0 / (c0 * c0);
-  PairGeometry<2> g;
-  g.r2 = 1.0;
-  g.F = 1.0;  // rate = (rho_a - rho_b - hydro) * r2 F / r2 * m_b / rho_b
-  g.rho_a = g.rho_b = 1000.0;
-  g.v = Vec<2>::Zero();
-  g.vr = 0.0;
-  const Vec<2> gravity(0.0, -9.81);
-  for (Real dz : {-0.03, -0.01, 0.005, 0.02, 0.3}) {
-    g.r = Vec<2>(0.004, dz);
-    const Real hydro = -f.rate(g, 1000.0, gravity);  // rho_a == rho_b
-    const Real x = f.rho0_over_B * gravity.dot(g.r);
-    const Real exact = 1000.0 * (std::pow(1.0 + x, 1.0 / 7.0) - 1.0);
-    EXPECT_NEAR(hydro, exact, 1000.0 * std::abs(x * x * x) + 1e-12) << "dz " << dz;
+  const Real c0 = 20.0, g = 9.81;
+  const Real B = c0 * c0 * f.rho0 / 7.0;
+  f.rho0_over_B = f.rho0 / B;
+  PairGeometry<2> geo;
+  geo.r2 = 1.0;
+  geo.F = 1.0;  // rate = (rho_a - rho_b - hydro) * r2 F / r2 * m_b / rho_b
+  geo.rho_a = geo.rho_b = 1000.0;
+  geo.v = Vec<2>::Zero();
+  geo.vr = 0.0;
+  const Vec<2> gravity(0.0, -g);
+  for (Real dz : {-0.03, -0.01, 0.005, 0.02, 0.03}) {
+    geo.r = Vec<2>(0.004, dz);
+    const Real hydro = -f.rate(geo, 1000.0, gravity);  // rho_a == rho_b, m_b / rho_b = 1
+    const Real x = f.rho0_over_B * gravity.dot(geo.r);
+    const Real rho_h_ba = f.rho0 * (std::pow(1.0 + f.rho0 * g * dz / B, 1.0 / 7.0) - 1.0);
     // Below (dz < 0) the hydrostatic density is higher: rho^H_a - rho^H_b > 0.
-    EXPECT_EQ(hydro > 0.0, dz < 0.0);
+    EXPECT_EQ(hydro > 0.0, dz < 0.0) << "dz " << dz;
+    // First order: rho0 x / gamma.
+    EXPECT_NEAR(hydro, f.rho0 * x / 7.0, f.rho0 * x * x) << "dz " << dz;
+    // To second order: the published form.
+    EXPECT_NEAR(hydro, -rho_h_ba, 2.0 * f.rho0 * std::abs(x * x * x))
+        << "dz " << dz << ": x = " << x << ", second-order term of the published form "
+        << -0.5 * f.rho0 / 7.0 * (1.0 / 7.0 - 1.0) * x * x;
   }
 }
 
-// On the hydrostatic profile, Molteni diffuses (its truncated stencil at the
-// free surface and the bottom sees the vertical density gradient), Fourtakas
-// almost does not: what is left is its linearisation of the Tait law about
-// p = 0, (1 + p/B)^(1/gamma - 1) - 1 ~ -(6/7) p/B relative at depth.
+// Reference Fourtakas rates computed here, pair by pair, with the exact
+// (un-expanded) published hydrostatic term; sign = +1 for the published
+// orientation, -1 for a and b swapped (what density_diffusion.h expands).
+std::vector<Real> reference_fourtakas(const ParticleSet<2>& ps, const SchemeOptions<2>& o,
+                                      Real sign) {
+  const WendlandC2<2> W(o.h);
+  NeighborGrid<2> grid(2.0 * o.h);
+  grid.build(ps.position);
+  const Real k = o.rho0 * std::abs(o.gravity[1]) / (o.c0 * o.c0 * o.rho0 / o.gamma);
+  const Real C = 2.0 * o.delta * o.h * o.c0, eta2 = 0.01 * o.h * o.h;
+  std::vector<Real> out(ps.size(), 0.0);
+  for (int a = 0; a < static_cast<int>(ps.size()); ++a)
+    grid.for_each_neighbor(a, ps.position, [&](int b, const Vec<2>& r, Real r2) {
+      const Real F = W.grad_factor(std::sqrt(r2));
+      const Real hydro = -sign * o.rho0 * (std::pow(1.0 + sign * k * r[1], 1.0 / o.gamma) - 1.0);
+      out[a] += C * (ps.density[a] - ps.density[b] - hydro) * r2 * F / (r2 + eta2) *
+                ps.mass[b] / ps.density[b];
+    });
+  return out;
+}
+
+struct HydroRates {
+  Real max_all = 0.0, max_upper = 0.0, worst_interior_ratio = 0.0;
+};
+
+HydroRates summarise(const ParticleSet<2>& ps, const std::vector<Real>& rate, Real H) {
+  HydroRates s;
+  for (std::size_t a = 0; a < ps.size(); ++a) {
+    const Real depth = H - ps.position[a][1];
+    s.max_all = std::max(s.max_all, std::abs(rate[a]));
+    if (depth < 0.5 * H) s.max_upper = std::max(s.max_upper, std::abs(rate[a]));
+  }
+  return s;
+}
+
+// On the hydrostatic profile, Molteni diffuses (its stencil, truncated at the
+// free surface and at the bottom, sees the vertical density gradient), and
+// Fourtakas should almost not. What the published form leaves is its
+// linearisation of the Tait law about p = 0: (1 + p/B)^(1/gamma - 1) - 1 ~
+// -(6/7) p/B at depth (4.4 % at the bottom here), nearly nothing near the top,
+// and in the interior a small fraction of Molteni's curvature term.
+// FAILS: with the wrong-sign second-order term of density_diffusion.h:42 the
+// interior residual is a depth-independent -0.21 kg/m3/s, 1.5 x Molteni's
+// -0.14 (the published form: +0.001 .. +0.01), and the upper-half maximum is
+// 3.5e-3 of Molteni's (published form: 7e-4).
 TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
   const Real H = 0.3, c0 = 20.0, g = 9.81;
   ParticleSet<2> base = test::fluid_block<2>(Vec<2>(0.0, 0.0), Vec<2>(0.4, H), kDp);
@@ -230,31 +286,39 @@ TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
   const auto dm = test::evaluate(opt, pm);
   opt.diffusion = DiffusionType::Fourtakas;
   const auto df = test::evaluate(opt, pf);
-  Real max_m = 0.0, max_f = 0.0, max_f_top = 0.0, max_m_top = 0.0;
-  Real worst_excess = 0.0;
-  const Real p_over_B_bottom = eos.rho0 * g * H / eos.B();
+  const auto published = reference_fourtakas(base, opt, +1.0);
+  const auto swapped = reference_fourtakas(base, opt, -1.0);
+
+  const HydroRates m = summarise(base, dm.density_rate, H);
+  const HydroRates f = summarise(base, df.density_rate, H);
+  const HydroRates p = summarise(base, published, H);
+  // Interior: at least one kernel support (2h) from the top and the bottom.
+  Real worst_f = 0.0, worst_p = 0.0, worst_swapped_match = 0.0;
   for (std::size_t a = 0; a < base.size(); ++a) {
-    max_m = std::max(max_m, std::abs(dm.density_rate[a]));
-    max_f = std::max(max_f, std::abs(df.density_rate[a]));
-    const Real depth = H - base.position[a][1];
-    if (depth < 0.5 * H) {
-      max_m_top = std::max(max_m_top, std::abs(dm.density_rate[a]));
-      max_f_top = std::max(max_f_top, std::abs(df.density_rate[a]));
-    }
-    // Per particle, the Fourtakas residual is at most the linearisation error
-    // (with 25 % margin) of the Molteni rate, plus a round-off floor.
-    const Real lin = (6.0 / 7.0) * eos.rho0 * g * (depth + 2.0 * kH) / eos.B();
-    worst_excess = std::max(worst_excess, std::abs(df.density_rate[a]) -
-                                              1.25 * lin * std::abs(dm.density_rate[a]));
+    const Real z = base.position[a][1];
+    worst_swapped_match = std::max(worst_swapped_match, std::abs(df.density_rate[a] - swapped[a]));
+    if (z < 2.0 * kH || z > H - 2.0 * kH) continue;
+    worst_f = std::max(worst_f, std::abs(df.density_rate[a] / dm.density_rate[a]));
+    worst_p = std::max(worst_p, std::abs(published[a] / dm.density_rate[a]));
   }
-  std::printf("[ measured ] hydrostatic block: max |drho/dt| Molteni %.4g, Fourtakas %.4g "
-              "(ratio %.3g; upper half %.3g; (6/7) p/B at the bottom %.3g)\n",
-              max_m, max_f, max_f / max_m, max_f_top / max_m_top,
-              (6.0 / 7.0) * p_over_B_bottom);
-  EXPECT_GT(max_m, 1.0);  // kg/m3/s: Molteni is far from zero
-  EXPECT_LT(max_f, 0.06 * max_m);
-  EXPECT_LT(max_f_top, 1e-3 * max_m_top);
-  EXPECT_LT(worst_excess, 1e-9 * max_m);
+  const Real lin_bottom = (6.0 / 7.0) * eos.rho0 * g * H / eos.B();
+  std::printf("[ measured ] hydrostatic block, max |drho/dt|: Molteni %.4g, Fourtakas %.4g "
+              "(ratio %.3g; (6/7) p/B at the bottom %.3g); upper half: Fourtakas/Molteni %.3g "
+              "(published form %.3g); interior max |F/M| %.3g (published form %.3g)\n",
+              m.max_all, f.max_all, f.max_all / m.max_all, lin_bottom, f.max_upper / m.max_upper,
+              p.max_upper / m.max_upper, worst_f, worst_p);
+  // The test's own reference reproduces the model's rates once a and b are
+  // swapped (the expansion error is O(x^3)): the harness is sound.
+  EXPECT_LT(worst_swapped_match, 1e-3 * m.max_all);
+  // The criteria hold for the published form.
+  EXPECT_LT(p.max_all, 0.06 * m.max_all);
+  EXPECT_LT(p.max_upper, 1e-3 * m.max_upper);
+  EXPECT_LT(worst_p, 0.25);
+
+  EXPECT_GT(m.max_all, 1.0);  // kg/m3/s: Molteni is far from zero
+  EXPECT_LT(f.max_all, 0.06 * m.max_all);
+  EXPECT_LT(f.max_upper, 1e-3 * m.max_upper);
+  EXPECT_LT(worst_f, 0.25);
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -40,11 +42,15 @@ Real lattice_integral(const Kernel& k, int per_h) {
 template <class Kernel>
 void expect_normalised(int per_h) {
   constexpr int Dim = Kernel::dim_for_test;
+  Real worst = 0.0;
   for (Real h : kSmoothingLengths) {
     const Kernel k(h);
     const Real integral = lattice_integral<Dim>(k, per_h);
-    EXPECT_NEAR(integral, 1.0, 1e-4) << Kernel::name << " Dim " << Dim << " h " << h;
+    EXPECT_NEAR(integral, 1.0, 1e-6) << Kernel::name << " Dim " << Dim << " h " << h;
+    worst = std::max(worst, std::abs(integral - 1.0));
   }
+  std::printf("[ measured ] %s %dD: max |sum W dx^D - 1| = %.2e (dx = h/%d)\n", Kernel::name, Dim,
+              worst, per_h);
 }
 
 // Thin wrappers that expose the dimension to the generic helpers.

@@ -67,7 +67,9 @@ void expect_near_point_matches(const std::vector<Vec<Dim>>& x, Real radius,
     ASSERT_EQ(found, expected) << "probe at " << p.transpose();
     nonempty += !expected.empty();
   }
-  if (expect_some) EXPECT_GT(nonempty, 0);
+  if (expect_some) {
+    EXPECT_GT(nonempty, 0);
+  }
 }
 
 template <int Dim>

@@ -1,0 +1,77 @@
+#include "coupling/body_shell.h"
+
+#include <cmath>
+
+namespace floatsph {
+
+Real fluid_clearance(const ShellPlacement& p) {
+  return p.layout == ShellLayout::Surface ? 0.5 * p.dp : 0.0;
+}
+
+namespace {
+
+void surface_shell(const Shape& shape, const Vec3& com, const ShellPlacement& p, BodyShell& s) {
+  const std::vector<SurfacePoint> outer = shape.sample_surface(p.dp);
+  for (int l = 0; l < p.layers; ++l) {
+    const Real depth = (l + 0.5) * p.dp;
+    for (const auto& sp : outer) {
+      const Vec3 q = sp.position - depth * sp.normal;
+      // Skip points that crossed into the other side of a thin part.
+      if (std::abs(shape.signed_distance(q) + depth) > 0.5 * p.dp) continue;
+      s.local.push_back(q - com);
+      s.normal.push_back(sp.normal);
+      s.area.push_back(l == 0 ? sp.area : 0.0);
+    }
+  }
+}
+
+void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c,
+                   const Eigen::Quaterniond& R, const ShellPlacement& p, BodyShell& s) {
+  const BoundingBox bb = shape.bounding_box();
+  // World bounding box of the rotated shape.
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 corner((k & 1) ? bb.max[0] : bb.min[0], (k & 2) ? bb.max[1] : bb.min[1],
+                      (k & 4) ? bb.max[2] : bb.min[2]);
+    const Vec3 w = c + R * (corner - com);
+    lo = lo.cwiseMin(w), hi = hi.cwiseMax(w);
+  }
+  const Eigen::Quaterniond Rinv = R.conjugate();
+  long first[3], last[3];
+  for (int d = 0; d < 3; ++d) {
+    first[d] = static_cast<long>(std::floor((lo[d] - p.lattice_origin[d]) / p.dp - 0.5)) - 1;
+    last[d] = static_cast<long>(std::ceil((hi[d] - p.lattice_origin[d]) / p.dp - 0.5)) + 1;
+  }
+  if (p.dimension == 2) first[1] = last[1] = 0;
+  std::vector<std::size_t> outer;
+  for (long i = first[0]; i <= last[0]; ++i)
+    for (long j = first[1]; j <= last[1]; ++j)
+      for (long k = first[2]; k <= last[2]; ++k) {
+        Vec3 w = p.lattice_origin + p.dp * Vec3(i + 0.5, j + 0.5, k + 0.5);
+        if (p.dimension == 2) w[1] = 0.0;
+        const Vec3 q = Rinv * (w - c) + com;
+        const Real d = shape.signed_distance(q);
+        if (d > 0.0 || d <= -p.layers * p.dp) continue;
+        if (d > -p.dp) outer.push_back(s.local.size());
+        s.local.push_back(q - com);
+        s.normal.push_back(shape.closest_surface_point(q).normal);
+        s.area.push_back(0.0);
+      }
+  // The outer nodes share the surface equally.
+  const Real share = outer.empty() ? 0.0 : shape.surface_measure() / outer.size();
+  for (std::size_t o : outer) s.area[o] = share;
+}
+
+}  // namespace
+
+BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,
+                      const Eigen::Quaterniond& R, const ShellPlacement& p) {
+  BodyShell s;
+  if (p.layout == ShellLayout::Surface)
+    surface_shell(shape, com, p, s);
+  else
+    lattice_shell(shape, com, c, R, p, s);
+  return s;
+}
+
+}  // namespace floatsph

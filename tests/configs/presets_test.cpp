@@ -1,0 +1,134 @@
+// The modern and paper presets, and explicit keys over them.
+#include <cmath>
+
+#include "configs/scene_loader.h"
+#include "configs/scheme_presets.h"
+#include "scene_test_support.h"
+
+namespace floatsph::test {
+namespace {
+
+TEST(Presets, ModernDefaults) {
+  const SceneConfig s = load_scene_from_string(kMinimal2d, {"scheme.preset=modern"});
+  const SchemeConfig& c = s.scheme;
+  EXPECT_EQ(c.preset, Preset::Modern);
+  EXPECT_EQ(c.kernel, KernelKind::WendlandC2);
+  EXPECT_DOUBLE_EQ(c.h_over_dp, 1.5);
+  EXPECT_EQ(c.viscosity.model, ViscosityModel::Artificial);
+  EXPECT_DOUBLE_EQ(c.viscosity.alpha, 0.01);
+  EXPECT_DOUBLE_EQ(c.viscosity.nu, 1e-6);
+  EXPECT_DOUBLE_EQ(c.viscosity.sps_cs, 0.12);
+  EXPECT_DOUBLE_EQ(c.viscosity.sps_ci, 0.0066);
+  EXPECT_EQ(c.density_diffusion.model, DensityDiffusionModel::Fourtakas);
+  EXPECT_DOUBLE_EQ(c.density_diffusion.delta, 0.1);
+  EXPECT_EQ(c.boundary, BoundaryKind::Dbc);
+  EXPECT_EQ(c.integrator, IntegratorKind::Symplectic);
+  EXPECT_DOUBLE_EQ(c.cfl, 0.2);
+  EXPECT_FALSE(c.xsph.enabled);
+  EXPECT_EQ(c.shepard_every, 0);
+  EXPECT_FALSE(c.tensile_correction.enabled);
+  EXPECT_FALSE(c.shifting);
+  EXPECT_EQ(s.coupling.interval_steps, 1);
+  EXPECT_EQ(s.coupling.force, ForceMethod::Pairwise);
+  EXPECT_EQ(s.coupling.body_substeps, 1);
+}
+
+TEST(Presets, ModernIsTheDefault) {
+  const SceneConfig a = load_scene_from_string(kMinimal2d);
+  EXPECT_EQ(a.scheme.preset, Preset::Modern);
+  EXPECT_EQ(a.scheme.kernel, KernelKind::WendlandC2);
+}
+
+TEST(Presets, PaperDefaults2d) {
+  const SceneConfig s = load_scene_from_string(kMinimal2d, {"scheme.preset=paper"});
+  const SchemeConfig& c = s.scheme;
+  EXPECT_EQ(c.preset, Preset::Paper);
+  EXPECT_EQ(c.kernel, KernelKind::CubicSpline);
+  EXPECT_DOUBLE_EQ(c.h_over_dp, 0.92 * std::sqrt(2.0));
+  EXPECT_EQ(c.viscosity.model, ViscosityModel::Artificial);
+  EXPECT_DOUBLE_EQ(c.viscosity.alpha, 0.1);
+  EXPECT_EQ(c.density_diffusion.model, DensityDiffusionModel::None);
+  EXPECT_EQ(c.boundary, BoundaryKind::Dbc);
+  EXPECT_EQ(c.integrator, IntegratorKind::PredictorCorrector);
+  EXPECT_DOUBLE_EQ(c.cfl, 0.2);
+  EXPECT_TRUE(c.xsph.enabled);
+  EXPECT_DOUBLE_EQ(c.xsph.epsilon, 0.5);
+  EXPECT_EQ(c.shepard_every, 30);
+  EXPECT_TRUE(c.tensile_correction.enabled);
+  EXPECT_DOUBLE_EQ(c.tensile_correction.epsilon, 0.2);
+  EXPECT_EQ(s.coupling.interval_steps, 10);
+  EXPECT_EQ(s.coupling.force, ForceMethod::PressureIntegration);
+  EXPECT_EQ(s.domain.tank.layers, 3);  // ceil(2 * 1.301)
+}
+
+TEST(Presets, PaperCoefhIn3d) {
+  EXPECT_DOUBLE_EQ(scheme_preset(Preset::Paper, 3).h_over_dp, 0.92 * std::sqrt(3.0));
+}
+
+TEST(Presets, ExplicitKeysOverridePreset) {
+  const SceneConfig s = load_scene_from_string(R"(dimension: 2
+time: {end: 1}
+fluid:
+  dp: 0.02
+  blocks:
+    - box: {min: [0, 0], max: [1, 1]}
+domain:
+  tank: {min: [0, 0], max: [4, 3]}
+scheme:
+  preset: paper
+  kernel: wendland_c2
+  viscosity: {model: laminar_sps, nu: 8e-7}
+  shepard_every: 0
+  xsph: false
+  boundary: adami
+coupling: {interval_steps: 1}
+)");
+  const SchemeConfig& c = s.scheme;
+  EXPECT_EQ(c.preset, Preset::Paper);
+  EXPECT_EQ(c.kernel, KernelKind::WendlandC2);
+  EXPECT_EQ(c.viscosity.model, ViscosityModel::LaminarSps);
+  EXPECT_DOUBLE_EQ(c.viscosity.nu, 8e-7);
+  EXPECT_DOUBLE_EQ(c.viscosity.alpha, 0.1);  // still the preset's
+  EXPECT_EQ(c.shepard_every, 0);
+  EXPECT_FALSE(c.xsph.enabled);
+  EXPECT_EQ(c.boundary, BoundaryKind::Adami);
+  EXPECT_EQ(c.integrator, IntegratorKind::PredictorCorrector);  // preset
+  EXPECT_TRUE(c.tensile_correction.enabled);                    // preset
+  EXPECT_EQ(s.coupling.interval_steps, 1);
+  EXPECT_EQ(s.coupling.force, ForceMethod::PressureIntegration);  // preset
+}
+
+TEST(Presets, PresetOrderInMapDoesNotMatter) {
+  // The preset is applied first even when written after other keys.
+  const SceneConfig s = load_scene_from_string(kMinimal2d, {"scheme={cfl: 0.1, preset: paper}"});
+  EXPECT_DOUBLE_EQ(s.scheme.cfl, 0.1);
+  EXPECT_EQ(s.scheme.kernel, KernelKind::CubicSpline);
+}
+
+TEST(Presets, CoefhResolvesToHOverDp) {
+  const SceneConfig s2 = load_scene_from_string(kMinimal2d, {"scheme.coefh=0.92"});
+  EXPECT_DOUBLE_EQ(s2.scheme.h_over_dp, 0.92 * std::sqrt(2.0));
+  EXPECT_NEAR(smoothing_length(s2), 0.92 * std::sqrt(2.0) * 0.02, 1e-15);
+  const SceneConfig p =
+      load_scene_from_string(kMinimal2d, {"scheme.preset=paper", "scheme.coefh=0.84"});
+  EXPECT_DOUBLE_EQ(p.scheme.h_over_dp, 0.84 * std::sqrt(2.0));
+}
+
+TEST(Presets, CoefhAndHOverDpTogetherIsAnError) {
+  const ConfigError e = load_error(kMinimal2d, {"scheme.coefh=0.92", "scheme.h_over_dp=1.3"});
+  EXPECT_CONTAINS(e.what(), "give 'h_over_dp' or 'coefh', not both");
+}
+
+TEST(Presets, ShellPlacementFollowsPreset) {
+  const std::vector<std::string> bodies{
+      "bodies=[{shape: {type: circle, radius: 0.1}, position: [2, 1], density: 500}]"};
+  const SceneConfig modern = load_scene_from_string(kMinimal2d, bodies);
+  EXPECT_EQ(modern.bodies[0].shell.placement, ShellPlacementKind::Surface);
+  auto with_paper = bodies;
+  with_paper.push_back("scheme.preset=paper");
+  const SceneConfig paper = load_scene_from_string(kMinimal2d, with_paper);
+  EXPECT_EQ(paper.bodies[0].shell.placement, ShellPlacementKind::Lattice);
+}
+
+}  // namespace
+}  // namespace floatsph::test
