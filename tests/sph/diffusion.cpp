@@ -192,7 +192,7 @@ TEST(Diffusion, MolteniEulerDecay) {
 // rho^H_ba = rho0 ((1 + rho0 |g| z_ab / B)^(1/gamma) - 1), z_ab = z_a - z_b.
 // In floatsph's form (rho_a - rho_b - hydro) the hydrostatic term must then be
 // hydro = -rho^H_ba = rho0 x/gamma (1 - (1/gamma - 1) x / 2) + O(x^3), x = rho0 g.r_ab / B.
-// FAILS: sph/density_diffusion.h:42 has (1 + 0.5 (inv_gamma - 1) x): the
+// (Fixed) sph/density_diffusion.h:42 has (1 + 0.5 (inv_gamma - 1) x): the
 // second-order term has the wrong sign (it expands about p_b = 0 instead of
 // p_a = 0, i.e. it is rho^H_ab with a and b swapped). Off by
 // rho0 (1/gamma)(1/gamma - 1) x^2, ~3e-3 kg/m3 for dz = 3 cm, c0 = 20.
@@ -269,10 +269,8 @@ HydroRates summarise(const ParticleSet<2>& ps, const std::vector<Real>& rate, Re
 // linearisation of the Tait law about p = 0: (1 + p/B)^(1/gamma - 1) - 1 ~
 // -(6/7) p/B at depth (4.4 % at the bottom here), nearly nothing near the top,
 // and in the interior a small fraction of Molteni's curvature term.
-// FAILS: with the wrong-sign second-order term of density_diffusion.h:42 the
-// interior residual is a depth-independent -0.21 kg/m3/s, 1.5 x Molteni's
-// -0.14 (the published form: +0.001 .. +0.01), and the upper-half maximum is
-// 3.5e-3 of Molteni's (published form: 7e-4).
+// (A wrong-sign second-order term once left a depth-independent -0.21
+// kg/m3/s in the interior, 1.5 x Molteni's; this test caught it.)
 TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
   const Real H = 0.3, c0 = 20.0, g = 9.81;
   ParticleSet<2> base = test::fluid_block<2>(Vec<2>(0.0, 0.0), Vec<2>(0.4, H), kDp);
@@ -293,10 +291,10 @@ TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
   const HydroRates f = summarise(base, df.density_rate, H);
   const HydroRates p = summarise(base, published, H);
   // Interior: at least one kernel support (2h) from the top and the bottom.
-  Real worst_f = 0.0, worst_p = 0.0, worst_swapped_match = 0.0;
+  Real worst_f = 0.0, worst_p = 0.0, worst_published_match = 0.0;
   for (std::size_t a = 0; a < base.size(); ++a) {
     const Real z = base.position[a][1];
-    worst_swapped_match = std::max(worst_swapped_match, std::abs(df.density_rate[a] - swapped[a]));
+    worst_published_match = std::max(worst_published_match, std::abs(df.density_rate[a] - published[a]));
     if (z < 2.0 * kH || z > H - 2.0 * kH) continue;
     worst_f = std::max(worst_f, std::abs(df.density_rate[a] / dm.density_rate[a]));
     worst_p = std::max(worst_p, std::abs(published[a] / dm.density_rate[a]));
@@ -307,9 +305,13 @@ TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
               "(published form %.3g); interior max |F/M| %.3g (published form %.3g)\n",
               m.max_all, f.max_all, f.max_all / m.max_all, lin_bottom, f.max_upper / m.max_upper,
               p.max_upper / m.max_upper, worst_f, worst_p);
-  // The test's own reference reproduces the model's rates once a and b are
-  // swapped (the expansion error is O(x^3)): the harness is sound.
-  EXPECT_LT(worst_swapped_match, 1e-3 * m.max_all);
+  // The model reproduces the published form pair by pair (up to the O(x^3)
+  // expansion error); the swapped form differs, so the check can fail.
+  EXPECT_LT(worst_published_match, 1e-4 * m.max_all);
+  Real swapped_gap = 0.0;
+  for (std::size_t a = 0; a < base.size(); ++a)
+    swapped_gap = std::max(swapped_gap, std::abs(swapped[a] - published[a]));
+  EXPECT_GT(swapped_gap, 2e-3 * m.max_all);
   // The criteria hold for the published form.
   EXPECT_LT(p.max_all, 0.06 * m.max_all);
   EXPECT_LT(p.max_upper, 1e-3 * m.max_upper);

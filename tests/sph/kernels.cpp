@@ -133,7 +133,7 @@ TEST(Kernels, CompactSupport) {
   }
 }
 
-// FAILS: kernels.h computes q = r * inv_h with inv_h = 1/h rounded, so for
+// (Fixed) kernels.h computes q = r * inv_h with inv_h = 1/h rounded, so for
 // about one h in eight q(2h) rounds to 2 - 2^-52 < 2 and W(2h), grad_factor(2h)
 // come out as tiny non-zero values (~1e-43 and ~1e-21 for h ~ 1e-3) instead of
 // the 0 that "compact support r < 2h" promises. Harmless in the solver (the

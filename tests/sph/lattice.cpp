@@ -163,7 +163,7 @@ TEST(Lattice, LayersForSupport) {
 
 // Fluid filling a tank: fluid and wall particles never closer than dp, even
 // when the tank size is not a whole number of dp.
-// FAILS: when a tank face falls on a lattice node (tank size an odd multiple
+// (Fixed) when a tank face falls on a lattice node (tank size an odd multiple
 // of dp/2, e.g. 0.405 m at dp = 0.01, 1.61 m at dp = 0.02), add_fluid_box
 // (sph/lattice.cpp:17-18, node_range keeps nodes within kTol of hi) places a
 // fluid particle on that node and add_tank_walls (sph/lattice.cpp:92, strict
@@ -237,7 +237,7 @@ TEST(Lattice, HydrostaticDensity) {
 
 // A stepped free surface: every lattice column has its own height, and each
 // particle must get the depth below the top of its own column.
-// FAILS: sph/lattice.cpp set_hydrostatic_density, key_of() keys columns by
+// (Fixed) sph/lattice.cpp set_hydrostatic_density, key_of() keys columns by
 // std::lround(x / dp). Nodes sit at (i + 1/2) dp, so x / dp is a half-integer
 // and lround rounds it either way depending on the last bit: e.g. with dp =
 // 0.01 the columns at x = 0.145 and x = 0.155 both get key 15 (first of 16
