@@ -9,36 +9,36 @@
 #include <string>
 #include <vector>
 
+#include "configs/scene_loader.h"
 #include "coupling/scene_builder.h"
 #include "sph/fluid_solver.h"
 
 namespace floatsph {
 
 SceneConfig dam_break_benchmark_scene(long n) {
-  SceneConfig s;
-  s.name = "dam_break_benchmark";
-  s.dimension = 2;
-  s.gravity = Vec3(0, 0, -9.81);
-  s.time.end = 1.0;
-  s.fluid.dp = std::sqrt(2.0 / static_cast<double>(n));
-  FluidBlock b;
-  b.min = Vec3(0, 0, 0);
-  b.max = Vec3(1, 0, 2);
-  s.fluid.blocks.push_back(b);
-  s.domain.tank.min = Vec3(0, 0, 0);
-  s.domain.tank.max = Vec3(4, 0, 3);
   // The options named by the issue: Wendland, symplectic, artificial
   // viscosity 0.02, Fourtakas diffusion 0.1, dynamic boundary, h = sqrt(2) dp.
-  s.scheme.kernel = KernelKind::WendlandC2;
-  s.scheme.integrator = IntegratorKind::Symplectic;
-  s.scheme.viscosity.model = ViscosityModel::Artificial;
-  s.scheme.viscosity.alpha = 0.02;
-  s.scheme.density_diffusion.model = DensityDiffusionModel::Fourtakas;
-  s.scheme.density_diffusion.delta = 0.1;
-  s.scheme.boundary = BoundaryKind::Dbc;
-  s.scheme.h_over_dp = std::sqrt(2.0);
-  s.scheme.cfl = 0.2;
-  return s;
+  // Loaded like any user scene, so every default is resolved the same way.
+  char yaml[1024];
+  std::snprintf(yaml, sizeof yaml, R"(name: dam_break_benchmark
+dimension: 2
+time: {end: 1.0}
+fluid:
+  dp: %.17g
+  blocks: [{box: {min: [0, 0], max: [1, 2]}}]
+domain: {tank: {min: [0, 0], max: [4, 3]}}
+scheme:
+  preset: modern
+  kernel: wendland_c2
+  h_over_dp: 1.4142135623730951
+  viscosity: {model: artificial, alpha: 0.02}
+  density_diffusion: {model: fourtakas, delta: 0.1}
+  boundary: dbc
+  integrator: symplectic
+  cfl: 0.2
+)",
+                std::sqrt(2.0 / static_cast<double>(n)));
+  return load_scene_from_string(yaml, {}, "benchmark");
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "configs/config_error.h"
 #include "sph/equation_of_state.h"
 #include "sph/lattice.h"
 
@@ -93,6 +94,8 @@ SchemeOptions<Dim> scheme_options_from(const SceneConfig& s) {
 
 template <int Dim>
 FluidSetup<Dim> build_fluid(const SceneConfig& s) {
+  if (s.scheme.shifting)
+    throw ConfigError(s.source_file, 0, "scheme.shifting", "particle shifting is not implemented yet; remove the key or set it to false");
   FluidSetup<Dim> out;
   out.scheme = scheme_options_from<Dim>(s);
   const auto& o = out.scheme;

@@ -18,10 +18,9 @@ struct NoDiffusion {
 struct MolteniDiffusion {
   static constexpr const char* name = "molteni";
   Real coeff = 0.0;  // 2 delta h c0
-  Real eta2 = 0.0;
   template <int Dim>
   Real rate(const PairGeometry<Dim>& g, Real m_b, const Vec<Dim>&) const {
-    return coeff * (g.rho_a - g.rho_b) * g.r2 * g.F / (g.r2 + eta2) * (m_b / g.rho_b);
+    return coeff * (g.rho_a - g.rho_b) * g.r2 * g.F * g.inv_r2_eta2 * (m_b / g.rho_b);
   }
 };
 
@@ -32,7 +31,6 @@ struct MolteniDiffusion {
 struct FourtakasDiffusion {
   static constexpr const char* name = "fourtakas";
   Real coeff = 0.0;  // 2 delta h c0
-  Real eta2 = 0.0;
   Real rho0 = 1000.0;
   Real rho0_over_B = 0.0;
   Real inv_gamma = 1.0 / 7.0;
@@ -41,7 +39,7 @@ struct FourtakasDiffusion {
     const Real x = rho0_over_B * gravity.dot(g.r);
     // rho^H_a - rho^H_b = -rho0 ((1 - x)^(1/gamma) - 1), expanded about p_a = 0 as published.
     const Real hydro = rho0 * x * inv_gamma * (1.0 - 0.5 * (inv_gamma - 1.0) * x);
-    return coeff * (g.rho_a - g.rho_b - hydro) * g.r2 * g.F / (g.r2 + eta2) * (m_b / g.rho_b);
+    return coeff * (g.rho_a - g.rho_b - hydro) * g.r2 * g.F * g.inv_r2_eta2 * (m_b / g.rho_b);
   }
 };
 

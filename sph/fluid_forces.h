@@ -100,6 +100,7 @@ class FluidForces final : public ForceModel<Dim> {
     g.vr = g.v.dot(r);
     g.rho_a = ps.density[a];
     g.rho_b = ps.density[b];
+    g.inv_r2_eta2 = 1.0 / (r2 + eta2_);
     return g;
   }
 
@@ -115,7 +116,7 @@ class FluidForces final : public ForceModel<Dim> {
       const Real mb = ps.mass[b];
       acc += mb * pair_acceleration(g, a, b, rr);
       drho += mb * g.vr * F;
-      mu = std::max(mu, std::abs(g.vr) / (r2 + eta2_));
+      mu = std::max(mu, std::abs(g.vr) * g.inv_r2_eta2);
       if (ps.kind[b] == ParticleKind::Fluid) {
         drho += diff_.rate(g, mb, opt_.gravity);
         if (opt_.xsph) xsph -= (2.0 * mb / (g.rho_a + g.rho_b) * kernel_.W(rr)) * g.v;

@@ -15,18 +15,16 @@ std::unique_ptr<ForceModel<Dim>> make_force_model_for_kernel(const SchemeOptions
 
 template <int Dim, class Kernel, class Visc>
 std::unique_ptr<ForceModel<Dim>> with_diffusion(const SchemeOptions<Dim>& o, Visc visc) {
-  const Real eta2 = 0.01 * o.h * o.h;
   const Real coeff = 2.0 * o.delta * o.h * o.c0;
   switch (o.diffusion) {
     case DiffusionType::None:
       return std::make_unique<FluidForces<Dim, Kernel, Visc, NoDiffusion>>(o, visc, NoDiffusion{});
     case DiffusionType::Molteni:
       return std::make_unique<FluidForces<Dim, Kernel, Visc, MolteniDiffusion>>(
-          o, visc, MolteniDiffusion{coeff, eta2});
+          o, visc, MolteniDiffusion{coeff});
     case DiffusionType::Fourtakas: {
       FourtakasDiffusion d;
       d.coeff = coeff;
-      d.eta2 = eta2;
       d.rho0 = o.rho0;
       d.rho0_over_B = o.gamma / (o.c0 * o.c0);  // rho0 / B with B = c0^2 rho0 / gamma
       d.inv_gamma = 1.0 / o.gamma;
@@ -38,17 +36,16 @@ std::unique_ptr<ForceModel<Dim>> with_diffusion(const SchemeOptions<Dim>& o, Vis
 
 template <int Dim, class Kernel>
 std::unique_ptr<ForceModel<Dim>> make_force_model_for_kernel(const SchemeOptions<Dim>& o) {
-  const Real eta2 = 0.01 * o.h * o.h;
   switch (o.viscosity) {
     case ViscosityType::None:
       return with_diffusion<Dim, Kernel>(o, NoViscosity{});
     case ViscosityType::Artificial:
-      return with_diffusion<Dim, Kernel>(o, ArtificialViscosity{o.alpha * o.c0 * o.h, eta2});
+      return with_diffusion<Dim, Kernel>(o, ArtificialViscosity{o.alpha * o.c0 * o.h});
     case ViscosityType::Laminar:
-      return with_diffusion<Dim, Kernel>(o, LaminarViscosity{4.0 * o.nu, eta2});
+      return with_diffusion<Dim, Kernel>(o, LaminarViscosity{4.0 * o.nu});
     case ViscosityType::LaminarSps: {
       LaminarSpsViscosityT<Dim> v;
-      v.laminar = LaminarViscosity{4.0 * o.nu, eta2};
+      v.laminar = LaminarViscosity{4.0 * o.nu};
       return with_diffusion<Dim, Kernel>(o, v);
     }
   }

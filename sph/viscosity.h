@@ -18,6 +18,7 @@ struct PairGeometry {
   Vec<Dim> v;      // v_ab = v_a - v_b
   Real vr;         // v_ab . r_ab
   Real rho_a, rho_b;
+  Real inv_r2_eta2;  // 1 / (r^2 + eta^2), shared by several terms
 };
 
 struct NoViscosity {
@@ -34,11 +35,10 @@ struct ArtificialViscosity {
   static constexpr bool needs_stress = false;
   static constexpr const char* name = "artificial";
   Real alpha_c_h = 0.0;  // alpha * c0 * h
-  Real eta2 = 0.0;
   template <int Dim>
   Real pressure_like(const PairGeometry<Dim>& g) const {
     if (g.vr >= 0.0) return 0.0;
-    const Real mu_over_h = g.vr / (g.r2 + eta2);
+    const Real mu_over_h = g.vr * g.inv_r2_eta2;
     return -alpha_c_h * mu_over_h * 2.0 / (g.rho_a + g.rho_b);
   }
   template <int Dim>
@@ -50,12 +50,11 @@ struct LaminarViscosity {
   static constexpr bool needs_stress = false;
   static constexpr const char* name = "laminar";
   Real four_nu = 0.0;
-  Real eta2 = 0.0;
   template <int Dim>
   Real pressure_like(const PairGeometry<Dim>&) const { return 0.0; }
   template <int Dim>
   void add_vector(const PairGeometry<Dim>& g, int, int, Vec<Dim>& acc) const {
-    acc += (four_nu * g.r2 * g.F / ((g.rho_a + g.rho_b) * (g.r2 + eta2))) * g.v;
+    acc += (four_nu * g.r2 * g.F * g.inv_r2_eta2 / (g.rho_a + g.rho_b)) * g.v;
   }
 };
 

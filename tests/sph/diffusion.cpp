@@ -199,7 +199,6 @@ TEST(Diffusion, MolteniEulerDecay) {
 TEST(Diffusion, FourtakasHydrostaticTermMatchesPublishedForm) {
   FourtakasDiffusion f;
   f.coeff = 1.0;
-  f.eta2 = 0.0;
   f.rho0 = 1000.0;
   f.inv_gamma = 1.0 / 7.0;
   const Real c0 = 20.0, g = 9.81;

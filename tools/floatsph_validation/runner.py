@@ -1,0 +1,104 @@
+"""Running the floatsph binary and reading its outputs."""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE_DIR = os.path.abspath(os.path.join(HERE, "..", ".."))
+SHARED_DIR = os.path.abspath(os.path.join(SOURCE_DIR, "..", "shared"))
+CONFIG_DIR = os.path.join(SOURCE_DIR, "configs", "paper")
+
+
+def find_binary(explicit=None):
+    """The floatsph binary: --binary, $FLOATSPH_BINARY, or a build folder."""
+    cands = [explicit, os.environ.get("FLOATSPH_BINARY")]
+    for b in ("build-paper", "build", "build-main", "build-integ", "build-coupling"):
+        cands.append(os.path.join(SOURCE_DIR, b, "floatsph"))
+        cands.append(os.path.join(SOURCE_DIR, b, "coupling", "floatsph"))
+    for c in cands:
+        if c and os.path.isfile(c) and os.access(c, os.X_OK) and os.path.getsize(c) > 100000:
+            return c
+    raise SystemExit("floatsph binary not found: build it or pass --binary")
+
+
+def run_case(binary, scene, out_dir, sets=(), threads=1, log=None):
+    """Run one scene into a fresh out_dir. Returns (returncode, seconds)."""
+    if os.path.isdir(out_dir):
+        shutil.rmtree(out_dir)
+    os.makedirs(out_dir)
+    cmd = [binary, "run", scene, "--out", out_dir, "--threads", str(threads)]
+    for s in sets:
+        cmd += ["--set", s]
+    t0 = time.time()
+    with open(os.path.join(out_dir, "run.log"), "w") as f:
+        f.write(" ".join(cmd) + "\n")
+        f.flush()
+        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT)
+    return rc, time.time() - t0
+
+
+def read_summary(out_dir):
+    p = os.path.join(out_dir, "summary.json")
+    if not os.path.isfile(p):
+        return None
+    with open(p) as f:
+        return json.load(f)
+
+
+def read_bodies(out_dir):
+    """bodies.csv as {body_name: {column: np.array}}."""
+    p = os.path.join(out_dir, "bodies.csv")
+    out = {}
+    if not os.path.isfile(p):
+        return out
+    with open(p) as f:
+        r = csv.DictReader(f)
+        for row in r:
+            d = out.setdefault(row["body"], {})
+            for k, v in row.items():
+                if k == "body":
+                    continue
+                d.setdefault(k, []).append(float(v))
+    return {b: {k: np.array(v) for k, v in d.items()} for b, d in out.items()}
+
+
+def read_probes(out_dir):
+    p = os.path.join(out_dir, "probes.csv")
+    if not os.path.isfile(p):
+        return {}
+    with open(p) as f:
+        r = csv.DictReader(f)
+        cols = {k: [] for k in r.fieldnames}
+        for row in r:
+            for k in cols:
+                try:
+                    cols[k].append(float(row[k]))
+                except (TypeError, ValueError):
+                    cols[k].append(float("nan"))
+    return {k: np.array(v) for k, v in cols.items()}
+
+
+def read_two_columns(path):
+    rows = []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if not line or line[0].isalpha():
+                continue
+            a, b = line.split(",")[:2]
+            rows.append((float(a), float(b)))
+    rows.sort()
+    return np.array(rows)
+
+
+def write_csv(path, header, columns):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for row in zip(*columns):
+            w.writerow(["%.9g" % v for v in row])
