@@ -2,6 +2,9 @@ file(GLOB FLOATSPH_COUPLING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 list(FILTER FLOATSPH_COUPLING_SOURCES EXCLUDE REGEX "main\\.cpp$")
 add_library(floatsph_coupling STATIC ${FLOATSPH_COUPLING_SOURCES})
 target_link_libraries(floatsph_coupling PUBLIC floatsph_sph floatsph_bodies floatsph_configs)
+# Where `floatsph benchmark --accuracy` finds the reference data by default.
+target_compile_definitions(floatsph_coupling PRIVATE
+  FLOATSPH_DEFAULT_SHARED="${CMAKE_SOURCE_DIR}/../shared")
 add_executable(floatsph ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(floatsph PRIVATE floatsph_coupling)
 set_target_properties(floatsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -58,7 +58,101 @@ std::vector<long> parse_list(const char* text) {
 
 }  // namespace
 
+// Martin & Moyce (1952) Table 2: T = t sqrt(2g/a), Z = x_front / a.
+std::vector<std::pair<double, double>> read_front_reference(const std::string& path) {
+  std::vector<std::pair<double, double>> out;
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  if (!f) return out;
+  char line[512];
+  while (std::fgets(line, sizeof line, f)) {
+    double T, Z;
+    if (line[0] != '#' && std::sscanf(line, "%lf,%lf", &T, &Z) == 2) out.emplace_back(T, Z);
+  }
+  std::fclose(f);
+  return out;
+}
+
+// The front error against Martin & Moyce at several resolutions, T <= 2.5.
+int run_accuracy(const std::vector<double>& dps, const std::string& reference, int threads) {
+  const auto ref = read_front_reference(reference);
+  if (ref.empty()) {
+    std::fprintf(stderr, "floatsph benchmark: cannot read the reference %s\n", reference.c_str());
+    return 2;
+  }
+  omp_set_num_threads(threads);
+  const double a = 1.0, g = 9.81, t_scale = std::sqrt(2.0 * g / a), T_end = 2.5;
+  std::printf("# dam break front (max fluid x) against Martin & Moyce (1952), T = t sqrt(2g/a) <= %.1f\n", T_end);
+  std::printf("%8s %10s %8s %8s %14s %12s %12s\n", "dp", "fluid", "steps", "wall_s",
+              "part_steps/s", "max_err_%", "rms_err_%");
+  for (double dp : dps) {
+    SceneConfig scene = dam_break_benchmark_scene(std::lround(2.0 / (dp * dp)));
+    FluidSetup<2> setup = build_fluid<2>(scene);
+    FluidSolver<2> solver(setup.scheme, std::move(setup.particles));
+    std::vector<double> ts{0.0}, xs{1.0};
+    auto front = [&]() {
+      double x = 0.0;
+      const auto& ps = solver.particles();
+      for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == ParticleKind::Fluid) x = std::max(x, ps.position[i][0]);
+      return x;
+    };
+    const double t0 = omp_get_wtime();
+    while (solver.time() * t_scale < T_end + 0.05) {
+      solver.step(1.0);
+      ts.push_back(solver.time());
+      xs.push_back(front());
+    }
+    const double wall = omp_get_wtime() - t0;
+    double max_err = 0.0, sum2 = 0.0;
+    int n = 0;
+    for (const auto& [T, Z] : ref) {
+      if (T > T_end) continue;
+      const double t = T / t_scale;
+      std::size_t k = 1;
+      while (k + 1 < ts.size() && ts[k] < t) ++k;
+      const double w = (t - ts[k - 1]) / (ts[k] - ts[k - 1]);
+      const double z = (xs[k - 1] + w * (xs[k] - xs[k - 1])) / a;
+      const double e = (z - Z) / Z;
+      max_err = std::max(max_err, std::abs(e));
+      sum2 += e * e;
+      ++n;
+    }
+    const std::size_t total = solver.particles().size();
+    std::printf("%8.4f %10zu %8ld %8.1f %14.4g %12.2f %12.2f\n", dp,
+                solver.particles().count(ParticleKind::Fluid), solver.steps(), wall,
+                total * solver.steps() / wall, 100 * max_err, 100 * std::sqrt(sum2 / n));
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 int run_benchmark_cli(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i) {
+    if (std::string(argv[i]) != "--accuracy") continue;
+    std::vector<double> dps{0.02, 0.01};
+    std::string ref = std::string(FLOATSPH_DEFAULT_SHARED) + "/reference/dam_break/martin_moyce_1952_front.csv";
+    int threads = omp_get_max_threads();
+    for (int k = 0; k < argc; ++k) {
+      const std::string a = argv[k];
+      if (k + 1 >= argc) break;
+      if (a == "--dps") {
+        dps.clear();
+        std::stringstream ss(argv[k + 1]);
+        std::string item;
+        while (std::getline(ss, item, ',')) dps.push_back(std::atof(item.c_str()));
+      } else if (a == "--reference") {
+        ref = argv[k + 1];
+      } else if (a == "--threads") {
+        threads = std::atoi(argv[k + 1]);
+      }
+    }
+    for (double d : dps)
+      if (!(d > 0.0)) {
+        std::fprintf(stderr, "floatsph benchmark: --dps needs positive spacings\n");
+        return 2;
+      }
+    return run_accuracy(dps, ref, std::max(1, threads));
+  }
   std::vector<long> sizes{10000, 40000, 160000};
   std::vector<long> threads{1, 2};
   long steps_override = 0;

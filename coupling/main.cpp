@@ -14,7 +14,8 @@ const char* kUsage =
     "usage:\n"
     "  floatsph run SCENE.yaml [--out DIR] [--set key.path=value ...] [--threads N] [--force] [--quiet]\n"
     "  floatsph check SCENE.yaml [--set key.path=value ...]\n"
-    "  floatsph benchmark [--sizes 10000,40000,160000] [--threads 1,2] [--steps N] [--preset modern|paper]\n"
+    "  floatsph benchmark [--sizes 10000,40000,160000] [--threads 1,2] [--steps N]\n"
+    "  floatsph benchmark --accuracy [--dps 0.02,0.01] [--threads N] [--reference FILE.csv]\n"
     "  floatsph --help\n";
 
 int usage_error(const std::string& what) {

@@ -132,11 +132,19 @@ RunResult Simulation<Dim>::run() {
   std::string fault;
   while (solver_->time() < tc.end * (1.0 - 1e-12)) {
     const Real cap = std::min(tc.end - solver_->time(), tc.dt_max > 0 ? tc.dt_max : 1e30);
+    const Real t_before = solver_->time();
     const Real dt = solver_->step(cap);
     if (bodies_) bodies_->after_fluid_step(solver_->time(), dt, solver_->particles(), solver_->derivatives());
     const Real t = solver_->time();
     const bool last = t >= tc.end * (1.0 - 1e-12);
-    if (dt < tc.dt_min && !last) {
+    if (!std::isfinite(dt) || !std::isfinite(t)) {
+      // A NaN step would also end the loop (NaN < end is false) as if done.
+      char m[256];
+      std::snprintf(m, sizeof m, "unstable at t = %.6g s (step %ld): the time step is not finite (dt = %g s)",
+                    t_before, solver_->steps(), dt);
+      fault = m;
+      if (auto f = solver_->check_health()) fault += "; " + f->message;
+    } else if (dt < tc.dt_min && !last) {
       char m[256];
       std::snprintf(m, sizeof m, "unstable at t = %.6g s (step %ld): the time step fell to %.3g s, below time.dt_min = %.3g s",
                     t, solver_->steps(), dt, tc.dt_min);
@@ -190,7 +198,10 @@ bool non_empty_dir(const fs::path& p) {
 
 template <int Dim>
 int run_dim(const SceneConfig& scene, RunOptions options) {
+  // Build everything first: a scene that fails here (no fluid node, a bad
+  // body) must leave an existing output folder as it was, even with --force.
   Simulation<Dim> sim(scene, options);
+  if (options.force && fs::exists(options.out_dir)) fs::remove_all(options.out_dir);
   const auto& ps = sim.solver().particles();
   if (!options.quiet)
     std::fprintf(stderr, "floatsph: %s, %dD, %zu fluid + %zu wall + %zu body particles, dp = %g m, h = %g m, c0 = %g m/s -> %s\n",
@@ -244,6 +255,14 @@ int run_scene(const RunOptions& options_in) {
     return 2;
   }
   if (options.out_dir.empty()) options.out_dir = fs::path("out") / scene.name;
+  {
+    std::error_code ec;
+    if (fs::exists(options.out_dir, ec) && !fs::is_directory(options.out_dir, ec)) {
+      std::fprintf(stderr, "floatsph: the output path %s exists and is not a folder\n",
+                   options.out_dir.c_str());
+      return 2;
+    }
+  }
   if (non_empty_dir(options.out_dir) && !options.force) {
     std::fprintf(stderr, "floatsph: the output folder %s exists and is not empty; use --force to overwrite it\n",
                  options.out_dir.c_str());
@@ -256,7 +275,6 @@ int run_scene(const RunOptions& options_in) {
                    scene.source_file.c_str(), estimated_first_dt(scene), scene.time.dt_min);
       return 2;
     }
-    if (options.force && fs::exists(options.out_dir)) fs::remove_all(options.out_dir);
     return scene.dimension == 2 ? run_dim<2>(scene, options) : run_dim<3>(scene, options);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "floatsph: %s\n", e.what());

@@ -18,6 +18,9 @@ foreach(area sph io configs bodies coupling integration)
       add_dependencies(test_${area} floatsph)
       target_compile_definitions(test_${area} PRIVATE FLOATSPH_BINARY="$<TARGET_FILE:floatsph>")
     endif()
-    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    # ctest runs two tests at once on 2 cores: one OpenMP thread each, since
+    # oversubscribed OpenMP barriers cost a scheduler slice per parallel region.
+    gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
   endif()
 endforeach()

@@ -30,15 +30,18 @@ def run_case(binary, scene, out_dir, sets=(), threads=1, log=None):
     """Run one scene into a fresh out_dir. Returns (returncode, seconds)."""
     if os.path.isdir(out_dir):
         shutil.rmtree(out_dir)
-    os.makedirs(out_dir)
+    os.makedirs(os.path.dirname(os.path.abspath(out_dir)), exist_ok=True)
     cmd = [binary, "run", scene, "--out", out_dir, "--threads", str(threads)]
     for s in sets:
         cmd += ["--set", s]
     t0 = time.time()
-    with open(os.path.join(out_dir, "run.log"), "w") as f:
+    log_path = out_dir.rstrip("/") + ".log"
+    with open(log_path, "w") as f:
         f.write(" ".join(cmd) + "\n")
         f.flush()
         rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT)
+    os.makedirs(out_dir, exist_ok=True)
+    shutil.move(log_path, os.path.join(out_dir, "run.log"))
     return rc, time.time() - t0
 
 

@@ -1,0 +1,522 @@
+"""The study's cases: resolution levels, metrics and plots.
+
+Each analysis returns a list of metric rows (dicts with keys metric,
+reference, ours, error, target, met, note) and writes CSV series and PNG
+plots into the case folder."""
+import math
+import os
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from . import runner, vtu  # noqa: E402
+
+RHO = 1000.0
+G = 9.81
+
+# dp per level. study = the study's dp; fine = half of it; coarse = what
+# keeps the whole suite under ~15 minutes of wall time on 2 cores.
+CASES = {
+    "wedge_30_forced": dict(kind="wedge_forced", beta=30, coarse=0.01, study=0.0025),
+    "wedge_45_forced": dict(kind="wedge_forced", beta=45, coarse=0.01, study=0.0025),
+    "wedge_60_forced": dict(kind="wedge_forced", beta=60, coarse=0.01, study=0.0025),
+    "wedge_30_free_fall": dict(kind="wedge_free_fall", beta=30, coarse=0.01, study=0.01),
+    "cylinder_entry_500": dict(kind="cylinder_entry", rho_b=500, coarse=0.0065, study=0.0065),
+    "cylinder_entry_1000": dict(kind="cylinder_entry", rho_b=1000, coarse=0.0065, study=0.0065),
+    "cylinder_exit_forced": dict(kind="cylinder_exit", coarse=0.04, study=0.02),
+    "cylinder_buoyant_rise": dict(kind="buoyant", coarse=0.04, study=0.0175),
+}
+
+
+def dp_for(case, level):
+    c = CASES[case]
+    if level == "fine":
+        return 0.5 * c["study"]
+    return c[level]
+
+
+def row(metric, reference, ours, error, target, met, note=""):
+    return dict(metric=metric, reference=reference, ours=ours, error=error, target=target,
+                met=met, note=note)
+
+
+def _fmt(v, p=4):
+    if v is None:
+        return "n/a"
+    if isinstance(v, str):
+        return v
+    if not np.isfinite(v):
+        return "nan"
+    return "%.*g" % (p, v)
+
+
+def _body(out_dir):
+    b = runner.read_bodies(out_dir)
+    if not b:
+        return None
+    return next(iter(b.values()))
+
+
+def _scene(summary):
+    return summary["scene"]
+
+
+def _surface_level(scene):
+    return max(bl["box"]["max"][-1] for bl in scene["fluid"]["blocks"] if "box" in bl)
+
+
+def _crossing_time(t, y, level):
+    """First time y(t) goes below level (linear interpolation)."""
+    below = np.nonzero(y <= level)[0]
+    if len(below) == 0:
+        return float("nan")
+    k = below[0]
+    if k == 0:
+        return t[0]
+    return t[k - 1] + (y[k - 1] - level) / (y[k - 1] - y[k]) * (t[k] - t[k - 1])
+
+
+def _save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- wedges
+def _wedge_geometry(scene):
+    body = scene["bodies"][0]
+    shp = body["shape"]
+    com_local = np.array(body["center_of_mass"], dtype=float)  # keel at the shape origin
+    return shp["breadth"], shp["deadrise_deg"], com_local[-1]
+
+
+def analyse_wedge_forced(case, out_dir, summary, dp):
+    scene = _scene(summary)
+    b, beta_deg, keel_off = _wedge_geometry(scene)
+    beta = math.radians(beta_deg)
+    cot = 1.0 / math.tan(beta)
+    zs = _surface_level(scene)
+    d = _body(out_dir)
+    t, z, fz = d["t"], d["z"], d["fz"]
+    V = abs(scene["bodies"][0]["velocity"][-1])
+    keel = z - keel_off
+    t0 = _crossing_time(t, keel, zs)
+    h = zs - keel
+    h_chine = 0.5 * b / (0.5 * math.pi * cot)
+    cW = 0.5 * math.pi * h * cot
+    with np.errstate(divide="ignore", invalid="ignore"):
+        fn = fz / (RHO * V * V * h)          # F/(rho V^2 h)
+        cs = fz / (0.5 * RHO * V * V * 2 * cW)  # Cs with Wagner's c
+    runner.write_csv(os.path.join(out_dir, "series.csv"),
+                     ["t", "t_from_contact", "penetration_h", "c_wagner", "Fz", "F_over_rhoV2h", "Cs_wagner_c"],
+                     [t, t - t0, h, cW, fz, fn, cs])
+    lo = max(0.3 * h_chine, 6 * dp)
+    hi = 0.8 * h_chine
+    sel = (h >= lo) & (h <= hi)
+    fn_W, fn_vK = (math.pi ** 3 / 4) * cot ** 2, math.pi * cot ** 2
+    cs_W, cs_vK = (math.pi ** 2 / 2) * cot, math.pi * cot
+    rows = []
+    if sel.sum() < 3:
+        rows.append(row("Cs (Wagner c), self-similar range", cs_W, None, None,
+                        "vK..Wagner, within 15% of Wagner", None,
+                        "too few samples with %.3g <= h <= %.3g m" % (lo, hi)))
+        return rows
+    fn_m = float(np.mean(fn[sel]))
+    cs_m = float(np.mean(cs[sel]))
+    spread = float(np.std(fn[sel]) / fn_m) if fn_m else float("nan")
+    between = fn_vK <= fn_m <= fn_W
+    err_W = cs_m / cs_W - 1
+    strict = beta_deg in (30, 45)
+    rows.append(row("Cs = F/(rho V^2 c), c = Wagner (pi/2) h cot(beta), mean over h in [%.3g, %.3g] m" % (lo, hi),
+                    "Wagner %.4g; von Karman pi cot(beta) = %.4g" % (cs_W, cs_vK), cs_m, err_W,
+                    "between vK and Wagner; |err vs Wagner| <= 15%" + ("" if strict else " (not a target at 60 deg)"),
+                    (between and abs(err_W) <= 0.15) if strict else None,
+                    "F/(rho V^2 h) = %.4g, bounds vK pi cot^2 = %.4g, Wagner (pi^3/4) cot^2 = %.4g; "
+                    "'between' tested on F/(rho V^2 h), which needs no c; std/mean over the range %.2f"
+                    % (fn_m, fn_vK, fn_W, spread)))
+    # Plots
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    m = h > 0
+    ax[0].plot(h[m] / h_chine, cs[m], label="floatsph (Wagner c)")
+    ax[0].axhline(cs_W, color="k", ls="--", label="Wagner (pi^2/2) cot b")
+    ax[0].axhline(cs_vK, color="gray", ls=":", label="von Karman pi cot b")
+    ax[0].axvspan(lo / h_chine, hi / h_chine, color="y", alpha=0.2, label="averaging range")
+    ax[0].set_ylim(0, 2.5 * cs_W)
+    ax[0].set_xlabel("h / h_chine")
+    ax[0].set_ylabel("Cs")
+    ax[0].legend(fontsize=7)
+    ax[1].plot(t - t0, fz, label="floatsph")
+    tt = np.clip(t - t0, 0, None)
+    ax[1].plot(tt, fn_W * RHO * V * V * V * tt, "k--", label="Wagner (pi^3/4) cot^2 b rho V^3 t")
+    ax[1].plot(tt, fn_vK * RHO * V * V * V * tt, color="gray", ls=":", label="von Karman")
+    ax[1].set_xlabel("t from contact (s)")
+    ax[1].set_ylabel("F (N/m)")
+    ax[1].legend(fontsize=7)
+    fig.suptitle("%s, dp = %g m" % (case, dp))
+    _save(fig, os.path.join(out_dir, "force_cs.png"))
+    _self_similar_plot(case, out_dir, t0, V, zs, dp)
+    return rows
+
+
+def _self_similar_plot(case, out_dir, t0, V, zs, dp):
+    snaps = [s for s in vtu.snapshots(out_dir) if s[0] - t0 > 0]
+    if not snaps:
+        return
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for ts, path in snaps[-5:]:
+        try:
+            d = vtu.read_vtu(path)
+        except Exception:  # noqa: BLE001
+            continue
+        pts, kind = d["points"], d["kind"]
+        fl = kind == 0
+        x, z = pts[fl, 0], pts[fl, 2]
+        s = V * (ts - t0)
+        # free surface: highest fluid particle in bins of x
+        bins = np.arange(x.min(), x.max() + dp, dp)
+        idx = np.digitize(x, bins)
+        top = np.full(len(bins) + 1, np.nan)
+        np.maximum.at(top, idx, z) if False else None
+        for k in np.unique(idx):
+            top[k] = z[idx == k].max()
+        xc = np.concatenate([[bins[0] - dp], bins]) + 0.5 * dp
+        ok = np.isfinite(top) & (np.abs(xc) < 8 * s)
+        ax.plot(xc[ok] / s, (top[ok] - zs) / s, ".", ms=2, label="t = %.4f s" % (ts - t0))
+    ax.set_xlabel("x / (V t)")
+    ax.set_ylabel("(z - z_surface) / (V t)")
+    ax.set_title("%s: free surface in self-similar coordinates" % case)
+    ax.legend(fontsize=7)
+    _save(fig, os.path.join(out_dir, "self_similar_surface.png"))
+
+
+def analyse_wedge_free_fall(case, out_dir, summary, dp):
+    scene = _scene(summary)
+    b, beta_deg, keel_off = _wedge_geometry(scene)
+    beta = math.radians(beta_deg)
+    cot = 1.0 / math.tan(beta)
+    zs = _surface_level(scene)
+    M = scene["bodies"][0]["mass"]
+    V0 = abs(scene["bodies"][0]["velocity"][-1])
+    d = _body(out_dir)
+    t, z, vz, fz = d["t"], d["z"], d["vz"], d["fz"]
+    keel = z - keel_off
+    t0 = _crossing_time(t, keel, zs)
+    h = np.clip(zs - keel, 0, None)
+    V = -vz
+    cW = np.minimum(0.5 * math.pi * h * cot, 0.5 * b)
+    cK = np.minimum(h * cot, 0.5 * b)
+    tc = np.clip(t - t0, 0, None)
+    # velocity at contact (the fall from the start to contact is not "impact")
+    Vc = float(np.interp(t0, t, V))
+    VW = (M * Vc + M * G * tc) / (M + 0.5 * math.pi * RHO * cW ** 2)
+    VK = (M * Vc + M * G * tc) / (M + 0.5 * math.pi * RHO * cK ** 2)
+    # Newton on the body: F = M dvz/dt + M g
+    dvdt = np.gradient(vz, t)
+    f_newton = M * dvdt + M * G
+    runner.write_csv(os.path.join(out_dir, "series.csv"),
+                     ["t", "t_from_contact", "penetration_h", "V_down", "V_bound_wagner", "V_bound_vonkarman",
+                      "Fz", "M_dvz_dt_plus_Mg"],
+                     [t, t - t0, h, V, VW, VK, fz, f_newton])
+    rows = []
+    wet = (t > t0) & (0.5 * math.pi * h * cot < 0.5 * b)
+    tol = 0.005 * V0
+    inside = (V[wet] >= VW[wet] - tol) & (V[wet] <= VK[wet] + tol)
+    frac = float(inside.mean()) if wet.any() else float("nan")
+    worst = float(np.max(np.maximum(VW[wet] - V[wet], V[wet] - VK[wet]))) if wet.any() else float("nan")
+    rows.append(row("velocity between the momentum bounds (until Wagner's c reaches the chine)",
+                    "V_Wagner <= V <= V_vonKarman", "%.0f%% of %d samples" % (100 * frac, int(wet.sum())),
+                    worst, "100% (tolerance 0.5% of V0)", bool(frac == 1.0),
+                    "error = largest excursion outside the bounds (m/s, negative = inside)"))
+    # Impulse form of Newton's law over the wetted time (robust to the
+    # step-wise velocity of the coupling interval)
+    after = t >= t0
+    if after.sum() > 3:
+        ta, fa = t[after], fz[after]
+        imp_fluid = float(np.trapz(fa - M * G, ta))
+        imp_body = float(M * (vz[after][-1] - vz[after][0]))
+        err = (imp_fluid - imp_body) / abs(imp_body) if imp_body else float("nan")
+        rows.append(row("impulse of (F - M g) vs M dV of the body, contact to end",
+                        imp_body, imp_fluid, err, "|err| <= 2%", bool(abs(err) <= 0.02),
+                        "fluid force from bodies.csv against the body's own velocity change (N s/m)"))
+    # keel pressure from the fixed probes on the keel line
+    pr = runner.read_probes(out_dir)
+    pW0 = 0.5 * RHO * V0 ** 2 * math.pi * cot
+    keel_probes = sorted(k for k in pr if k.startswith("keel_p_"))
+    peaks = []
+    for k in keel_probes:
+        depth = int(k.split("_")[-1]) / 1000.0
+        if depth < 2 * dp:
+            continue  # the first contact is a water-hammer, not Wagner
+        peaks.append((depth, float(np.nanmax(pr[k]))))
+    if peaks:
+        pmax = max(p for _, p in peaks)
+        err = pmax / pW0 - 1
+        rows.append(row("peak keel pressure (fixed probes on the keel line, depth >= 2 dp)",
+                        pW0, pmax, err, "|err| <= 15%", bool(abs(err) <= 0.15),
+                        "probes cannot ride on the body: each fixed probe reads the keel pressure as the keel "
+                        "passes it; max over %d probes" % len(peaks)))
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for k in keel_probes:
+            ax.plot(pr["t"] - t0, pr[k] / 1e3, lw=0.8, label=k)
+        ax.axhline(pW0 / 1e3, color="k", ls="--", label="Wagner keel 0.5 rho V0^2 pi cot b")
+        ax.set_xlabel("t from contact (s)")
+        ax.set_ylabel("p (kPa)")
+        ax.legend(fontsize=5, ncol=2)
+        _save(fig, os.path.join(out_dir, "keel_pressure.png"))
+    else:
+        rows.append(row("peak keel pressure", pW0, None, None, "|err| <= 15%", None, "no keel probes deep enough"))
+    # jet speed and shell pressure from snapshots
+    vmax, pshell = [], []
+    for ts, path in vtu.snapshots(out_dir):
+        try:
+            dd = vtu.read_vtu(path)
+        except Exception:  # noqa: BLE001
+            continue
+        fl = dd["kind"] == 0
+        sp = np.linalg.norm(dd["velocity"][fl], axis=1)
+        vmax.append((ts - t0, float(sp.max())))
+        bd = dd["kind"] == 2
+        if bd.any():
+            pshell.append((ts - t0, float(dd["pressure"][bd].max())))
+    if vmax:
+        j = max(v for tt_, v in vmax if tt_ > 0) if any(tt_ > 0 for tt_, _ in vmax) else float("nan")
+        rows.append(row("largest fluid (jet) speed in the snapshots", "study 15.8 / 17.1 m/s", j, None,
+                        "none (reported)", None, "snapshot interval %s s" % scene["time"]["output_interval"]))
+    if pshell:
+        rows.append(row("largest shell-particle pressure in the snapshots (after contact)",
+                        pW0, max(p for tt_, p in pshell if tt_ > 0) if any(tt_ > 0 for tt_, _ in pshell) else None,
+                        None, "none (cross-check)", None, "DBC shell pressure, not a probe"))
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    ax[0].plot(t - t0, V, label="floatsph")
+    ax[0].plot(t - t0, VW, "k--", label="momentum, Wagner c")
+    ax[0].plot(t - t0, VK, color="gray", ls=":", label="momentum, von Karman c")
+    ax[0].set_xlabel("t from contact (s)")
+    ax[0].set_ylabel("V down (m/s)")
+    ax[0].legend(fontsize=7)
+    ax[1].plot(t - t0, fz, label="fluid force (bodies.csv)")
+    ax[1].plot(t - t0, f_newton, lw=0.7, label="M dV/dt + M g (body)")
+    ax[1].set_xlabel("t from contact (s)")
+    ax[1].set_ylabel("Fz (N/m)")
+    ax[1].legend(fontsize=7)
+    fig.suptitle("%s, dp = %g m" % (case, dp))
+    _save(fig, os.path.join(out_dir, "velocity_force.png"))
+    return rows
+
+
+# ---------------------------------------------------------------- cylinders
+def rms_against(points, curve_t, curve_y):
+    """RMS of curve - points at the points' times (linear interpolation,
+    points outside the curve's time range left out). Returns (rms, n)."""
+    m = (points[:, 0] >= curve_t[0]) & (points[:, 0] <= curve_t[-1])
+    if not m.any():
+        return float("nan"), 0
+    y = np.interp(points[m, 0], curve_t, curve_y)
+    return float(np.sqrt(np.mean((y - points[m, 1]) ** 2))), int(m.sum())
+
+
+def analyse_cylinder_entry(case, out_dir, summary, dp):
+    scene = _scene(summary)
+    rho_b = CASES[case]["rho_b"]
+    R = scene["bodies"][0]["shape"]["radius"]
+    D = 2 * R
+    zs = _surface_level(scene)
+    d = _body(out_dir)
+    t, z = d["t"], d["z"]
+    low = z - R
+    t0 = _crossing_time(t, low, zs)
+    T = (t - t0) * math.sqrt(G / D)
+    P = (zs - low) / D
+    runner.write_csv(os.path.join(out_dir, "series.csv"), ["t", "T_sqrt_g_over_D", "penetration_over_D"], [t, T, P])
+    ref = os.path.join(runner.SHARED_DIR, "reference", "cylinder_entry")
+    exp = runner.read_two_columns(os.path.join(ref, "rho%d_experimental.csv" % rho_b))
+    sph = runner.read_two_columns(os.path.join(ref, "rho%d_SPH.csv" % rho_b))
+    bem = runner.read_two_columns(os.path.join(ref, "rho%d_BEM.csv" % rho_b))
+    m = T >= 0
+    ours, n_ours = rms_against(exp, T[m], P[m])
+    pub, n_pub = rms_against(exp, sph[:, 0], sph[:, 1])
+    bem_rms, _ = rms_against(exp, bem[:, 0], bem[:, 1])
+    rows = [row("RMS penetration error vs experiment, (y0-y)/D", "delta+-SPH %.4f (%d pts); BEM %.4f" % (pub, n_pub, bem_rms),
+                ours, ours - pub, "ours <= delta+-SPH's", bool(ours <= pub),
+                "%d of %d experimental points inside our time range; same interpolation code for both" % (n_ours, len(exp)))]
+    if rho_b >= 1000:
+        lowest = float(np.min(low))
+        rows.append(row("lowest point above the tank bottom (must not pass through)", ">= -0.5 dp",
+                        lowest, None, ">= -%.4g m" % (0.5 * dp), bool(lowest >= -0.5 * dp), "m"))
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(T[m], P[m], label="floatsph dp = %g m (D/dp = %.0f)" % (dp, D / dp))
+    ax.plot(exp[:, 0], exp[:, 1], "ko", label="experiment (Greenhow & Lin)")
+    ax.plot(sph[:, 0], sph[:, 1], "r--", label="delta+-SPH (Sun et al.)")
+    ax.plot(bem[:, 0], bem[:, 1], "g:", label="BEM")
+    ax.set_xlabel("t sqrt(g/D)")
+    ax.set_ylabel("(y0 - y)/D")
+    ax.set_xlim(0, max(2.1, float(exp[:, 0].max()) + 0.1))
+    ax.legend(fontsize=7)
+    ax.set_title(case)
+    _save(fig, os.path.join(out_dir, "penetration.png"))
+    _surface_snapshots(case, out_dir, t0, R, dp,
+                       [0.005, 0.030, 0.085, 0.120] if rho_b == 500 else [0.015, 0.110, 0.200, 0.450])
+    return rows
+
+
+def _surface_snapshots(case, out_dir, t0, R, dp, times):
+    snaps = vtu.snapshots(out_dir)
+    if not snaps:
+        return
+    fig, axs = plt.subplots(1, len(times), figsize=(3.2 * len(times), 3.2))
+    for ax, want in zip(axs, times):
+        ts, path = min(snaps, key=lambda s: abs(s[0] - t0 - want))
+        try:
+            d = vtu.read_vtu(path)
+        except Exception:  # noqa: BLE001
+            continue
+        p, k = d["points"], d["kind"]
+        for kk, c in ((0, "tab:blue"), (2, "k")):
+            s = k == kk
+            ax.scatter(p[s, 0], p[s, 2], s=0.3, c=c)
+        ax.set_xlim(-4 * R, 4 * R)
+        ax.set_aspect("equal")
+        ax.set_title("t - t0 = %.3f s" % (ts - t0), fontsize=8)
+    _save(fig, os.path.join(out_dir, "snapshots.png"))
+
+
+def analyse_buoyant(case, out_dir, summary, dp):
+    scene = _scene(summary)
+    body = scene["bodies"][0]
+    R = body["shape"]["radius"]
+    rho_b = body["density"]
+    a_ref = G * (RHO - rho_b) / (RHO + rho_b)
+    d = _body(out_dir)
+    t, z, vz = d["t"], d["z"], d["vz"]
+    rows = []
+    fits = {}
+    for tend in (0.05, 0.1):
+        m = t <= tend + 1e-12
+        if m.sum() >= 4:
+            c = np.polyfit(t[m], z[m], 2)
+            fits[tend] = 2 * c[0]
+    a = fits.get(0.1, float("nan"))
+    err = a / a_ref - 1
+    rows.append(row("initial acceleration (quadratic fit of z(t), 0-0.1 s)", a_ref, a, err, "|err| <= 10%",
+                    bool(abs(err) <= 0.10), "fit over 0-0.05 s: %s m/s^2" % _fmt(fits.get(0.05))))
+    # draft
+    pr = runner.read_probes(out_dir)
+    A = (rho_b / RHO) * math.pi * R * R
+    lo_, hi_ = 0.0, 2 * R
+    for _ in range(60):
+        mid = 0.5 * (lo_ + hi_)
+        seg = R * R * math.acos((R - mid) / R) - (R - mid) * math.sqrt(2 * R * mid - mid * mid)
+        lo_, hi_ = (mid, hi_) if seg < A else (lo_, mid)
+    draft_ref = lo_
+    last = t >= t[-1] - 0.5
+    if "eta_m050" in pr and "eta_p050" in pr:
+        level = 0.5 * (np.interp(t, pr["t"], pr["eta_m050"]) + np.interp(t, pr["t"], pr["eta_p050"]))
+    else:
+        level = np.full_like(t, _surface_level(scene))
+    draft = level - (z - R)
+    dm = float(np.mean(draft[last]))
+    settled = float(np.std(vz[last])) < 0.02
+    rows.append(row("floating draft, mean over the last 0.5 s", draft_ref, dm, dm / draft_ref - 1,
+                    "none (reported)", None,
+                    ("settled" if settled else "NOT settled (std of vz %.3f m/s): the run is too short for a rest draft" % float(np.std(vz[last])))))
+    rows.append(row("largest centre height above still water", "none", float(np.max(z) - _surface_level(scene)),
+                    None, "none (reported)", None, "m"))
+    runner.write_csv(os.path.join(out_dir, "series.csv"), ["t", "z", "vz", "draft"], [t, z, vz, draft])
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    ax[0].plot(t, z, label="floatsph")
+    tt = t[t <= 0.4]
+    ax[0].plot(tt, z[0] + 0.5 * a_ref * tt ** 2, "k--", label="z0 + a t^2/2, a = 5.886")
+    ax[0].axhline(_surface_level(scene) - R + draft_ref, color="gray", ls=":", label="rest position (draft)")
+    ax[0].set_xlabel("t (s)")
+    ax[0].set_ylabel("z centre (m)")
+    ax[0].legend(fontsize=7)
+    ax[1].plot(t, vz, label="floatsph")
+    ax[1].plot(tt, a_ref * tt, "k--", label="a t")
+    ax[1].set_xlabel("t (s)")
+    ax[1].set_ylabel("vz (m/s)")
+    ax[1].legend(fontsize=7)
+    fig.suptitle("%s, dp = %g m" % (case, dp))
+    _save(fig, os.path.join(out_dir, "trajectory.png"))
+    return rows
+
+
+def analyse_cylinder_exit(case, out_dir, summary, dp):
+    scene = _scene(summary)
+    body = scene["bodies"][0]
+    R = body["shape"]["radius"]
+    D = 2 * R
+    U = abs(body["velocity"][-1])
+    zs = _surface_level(scene)
+    d = _body(out_dir)
+    pr = runner.read_probes(out_dir)
+    eta = {}
+    for k, v in pr.items():
+        if k.startswith("eta_"):
+            s = k[4:]
+            x = (-1 if s[0] == "m" else 1) * int(s[1:]) / 100.0
+            eta[x] = v
+    xs = sorted(eta)
+    tp = pr["t"]
+    zc = np.interp(tp, d["t"], d["z"])
+    top = zc + R
+    layer = eta.get(0.0, np.full_like(tp, np.nan)) - top
+    # symmetry
+    pairs = [x for x in xs if x > 0 and -x in eta]
+    asym = np.array([[eta[x][i] - eta[-x][i] for x in pairs] for i in range(len(tp))]) if pairs else np.zeros((len(tp), 0))
+    # only while the probe pair sees water above the still-water bottom region
+    max_asym = float(np.nanmax(np.abs(asym))) if asym.size else float("nan")
+    rms_asym = float(np.sqrt(np.nanmean(asym ** 2))) if asym.size else float("nan")
+    runner.write_csv(os.path.join(out_dir, "series.csv"), ["t", "z_centre", "cylinder_top", "eta_x0", "layer_over_top"],
+                     [tp, zc, top, eta.get(0.0, np.full_like(tp, np.nan)), layer])
+    runner.write_csv(os.path.join(out_dir, "surface_profiles.csv"), ["t"] + ["x=%g" % x for x in xs],
+                     [tp] + [eta[x] for x in xs])
+    rows = [row("free-surface left-right asymmetry, max |eta(x) - eta(-x)| / D over probes and time",
+                "0 (symmetric)", max_asym / D, max_asym / D, "none (no public data)", None,
+                "RMS %.3g D over %d pairs" % (rms_asym / D, len(pairs))),
+            ]
+    t_top = (zs - (body["position"][-1] + R)) / U
+    wet = layer > 0
+    rows.append(row("water layer over the cylinder at t_top - 0.1 s (top 0.1 m below still water)", "none",
+                    float(np.interp(t_top - 0.1, tp, layer)), None, "none (reported)", None,
+                    "layer = eta(x=0) - top; the layer vanishes (eta at x=0 falls below the top) at t = %s s"
+                    % (_fmt(float(tp[wet][-1])) if wet.any() else "n/a")))
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    ax[0].plot(tp, layer, label="eta(0) - top of cylinder")
+    ax[0].axvline(t_top, color="gray", ls=":", label="top at still-water level")
+    ax[0].set_xlabel("t (s)")
+    ax[0].set_ylabel("water layer (m)")
+    ax[0].legend(fontsize=7)
+    for want in (0.4, 0.6, 0.4 + t_top * U / D, 0.6 + t_top * U / D):
+        tw = want * D / U
+        i = int(np.argmin(np.abs(tp - tw)))
+        ax[1].plot(xs, [eta[x][i] for x in xs], "o-", ms=3, label="U t/D = %.2f" % (tp[i] * U / D))
+    ax[1].set_xlabel("x (m)")
+    ax[1].set_ylabel("eta (m)")
+    ax[1].legend(fontsize=7)
+    fig.suptitle("%s, dp = %g m (U t/D from the start; +%.1f = from the top reaching the surface)"
+                 % (case, dp, t_top * U / D), fontsize=9)
+    _save(fig, os.path.join(out_dir, "layer_profiles.png"))
+    return rows
+
+
+ANALYSES = {
+    "wedge_forced": analyse_wedge_forced,
+    "wedge_free_fall": analyse_wedge_free_fall,
+    "cylinder_entry": analyse_cylinder_entry,
+    "buoyant": analyse_buoyant,
+    "cylinder_exit": analyse_cylinder_exit,
+}
+
+
+def analyse(case, out_dir, summary, dp):
+    return ANALYSES[CASES[case]["kind"]](case, out_dir, summary, dp)
+
+
+def primary_error(case, rows):
+    """The first row's numeric error (for convergence)."""
+    for r in rows:
+        if isinstance(r.get("error"), float) and np.isfinite(r["error"]):
+            return r["error"]
+    return float("nan")

@@ -1,0 +1,127 @@
+#!/usr/bin/python3
+"""Run the study's cases (configs/paper/*.yaml) and compare with references.
+
+  /usr/bin/python3 tools/validate.py [--level coarse|study|fine] [--out validation] [CASE ...]
+
+Writes OUT/LEVEL/CASE/ (the run, series.csv, PNG plots, metrics.json) and
+OUT/LEVEL/REPORT.md. Simulations run one at a time with --threads 1 unless
+--threads says otherwise."""
+import argparse
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+from floatsph_validation import cases, runner  # noqa: E402
+
+
+def fmt(v):
+    return cases._fmt(v)
+
+
+def run_and_analyse(binary, case, level, out_root, threads, extra_sets=(), dp=None, tag=None, rerun=True):
+    dp = dp if dp is not None else cases.dp_for(case, level)
+    out_dir = os.path.join(out_root, tag or case)
+    scene = os.path.join(runner.CONFIG_DIR, case + ".yaml")
+    sets = ["fluid.dp=%g" % dp] + list(extra_sets)
+    if rerun or runner.read_summary(out_dir) is None:
+        rc, secs = runner.run_case(binary, scene, out_dir, sets, threads)
+    else:
+        rc, secs = 0, float("nan")
+    summary = runner.read_summary(out_dir)
+    res = dict(case=case, level=level, dp=dp, sets=sets, rc=rc, out_dir=out_dir)
+    if summary is None:
+        res.update(status="no summary.json (rc %d)" % rc, rows=[], wall=secs, particles=None)
+        return res
+    parts = summary.get("particles", {})
+    res.update(status=summary.get("status"), message=summary.get("message", ""),
+               wall=summary.get("wall_seconds", secs), particles=sum(parts.values()) if parts else None,
+               particles_by_kind=parts, steps=summary.get("steps"), sim_time=summary.get("sim_time"))
+    try:
+        res["rows"] = cases.analyse(case, out_dir, summary, dp)
+    except Exception as e:  # noqa: BLE001
+        res["rows"] = []
+        res["status"] = "%s; analysis failed: %r" % (res["status"], e)
+    with open(os.path.join(out_dir, "metrics.json"), "w") as f:
+        json.dump(res, f, indent=1, default=str)
+    return res
+
+
+def write_report(path, level, results, binary):
+    total = sum(r["wall"] for r in results if isinstance(r.get("wall"), (int, float)))
+    lines = ["# floatsph validation report — level `%s`" % level, "",
+             "Binary: `%s`; each case run alone with `--threads 1`. Total wall time %.0f s (%.1f min)."
+             % (binary, total, total / 60), "",
+             "| case | dp (m) | particles | wall (s) | status | metric | reference | ours | error | target | met |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in results:
+        rows = r["rows"] or [dict(metric="(no metric)", reference="", ours=None, error=None, target="", met=None)]
+        for i, m in enumerate(rows):
+            head = ("%s | %g | %s | %.1f | %s" % (r["case"], r["dp"], r["particles"], r["wall"], r["status"])
+                    if i == 0 else " | | | | ")
+            met = {True: "yes", False: "**no**", None: "—"}[m["met"]]
+            lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (head, m["metric"], fmt(m["reference"]),
+                                                                  fmt(m["ours"]), fmt(m["error"]), m["target"], met))
+    lines += ["", "## Notes per metric", ""]
+    for r in results:
+        for m in r["rows"]:
+            if m.get("note"):
+                lines.append("- **%s** — %s: %s" % (r["case"], m["metric"], m["note"]))
+        if r.get("message"):
+            lines.append("- **%s** — run message: %s" % (r["case"], r["message"]))
+    lines += ["", "## Not measured", "",
+              "- Forced wedges: the spray-root position is not measured; c is Wagner's (pi/2) V t cot(beta). "
+              "The free surface in (x/Vt, z/Vt) is plotted (self_similar_surface.png), its collapse is not scored.",
+              "- Free-fall wedge: keel pressure comes from fixed probes on the keel line (a probe cannot ride on a body); "
+              "the pressure field at the study's two times is in the VTU snapshots, not plotted.",
+              "- Cylinder entry: free-surface snapshots are plotted (snapshots.png), not scored.",
+              "- Forced exit: no public data; symmetry and layer thickness are reported, not scored.",
+              "", "Per-case folders hold series.csv, PNG plots (reference laid over), metrics.json and the run itself."]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("cases", nargs="*", help="case names (default: all): " + ", ".join(cases.CASES))
+    ap.add_argument("--level", default="coarse", choices=["coarse", "study", "fine"])
+    ap.add_argument("--out", default="validation")
+    ap.add_argument("--binary", default=None)
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--set", action="append", default=[], dest="sets", help="extra --set for every run")
+    ap.add_argument("--no-run", action="store_true", help="analyse existing outputs only")
+    a = ap.parse_args()
+    names = a.cases or list(cases.CASES)
+    for n in names:
+        if n not in cases.CASES:
+            raise SystemExit("unknown case %s (known: %s)" % (n, ", ".join(cases.CASES)))
+    binary = runner.find_binary(a.binary)
+    root = os.path.join(a.out, a.level)
+    os.makedirs(root, exist_ok=True)
+    results = []
+    for n in names:
+        print("[validate] %s at dp = %g ..." % (n, cases.dp_for(n, a.level)), flush=True)
+        r = run_and_analyse(binary, n, a.level, root, a.threads, a.sets, rerun=not a.no_run)
+        print("[validate]   %s, %.1f s, %s particles" % (r["status"], r["wall"], r["particles"]), flush=True)
+        for m in r["rows"]:
+            print("[validate]   %s: ours %s ref %s err %s met %s" % (m["metric"][:60], fmt(m["ours"]),
+                                                                    fmt(m["reference"]), fmt(m["error"]), m["met"]))
+        results.append(r)
+    # Merge with earlier results of the other cases of this level
+    known = {r["case"]: r for r in results}
+    for n in cases.CASES:
+        if n in known:
+            continue
+        p = os.path.join(root, n, "metrics.json")
+        if os.path.isfile(p):
+            with open(p) as f:
+                known[n] = json.load(f)
+    ordered = [known[n] for n in cases.CASES if n in known]
+    write_report(os.path.join(root, "REPORT.md"), a.level, ordered, binary)
+    print("[validate] wrote %s" % os.path.join(root, "REPORT.md"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
