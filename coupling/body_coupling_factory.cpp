@@ -1,5 +1,7 @@
 #include "coupling/body_coupling_factory.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -8,6 +10,7 @@
 #include "bodies/bullet_engine.h"
 #include "configs/config_error.h"
 #include "coupling/rigid_body_coupling.h"
+#include "sph/equation_of_state.h"
 #include "sph/lattice.h"
 
 namespace floatsph {
@@ -117,6 +120,46 @@ void add_tank_to_engine(const SceneConfig& s, BodyEngine& e) {
   }
 }
 
+// Still-water level of each lattice column (its top fluid particle + dp/2),
+// taken before the bodies displace any fluid: shell particles below it start
+// at the hydrostatic density, like the tank walls (DBC reads its pressure
+// from the density; at rho0 a submerged shell would first suck fluid in).
+template <int Dim>
+class ColumnLevels {
+ public:
+  ColumnLevels(const ParticleSet<Dim>& ps, const Vec3& origin, Real dp) : origin_(origin), dp_(dp) {
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.kind[i] != ParticleKind::Fluid) continue;
+      const Vec3 x = to_world3<Dim>(ps.position[i]);
+      const Real top = x[2] + 0.5 * dp;
+      auto [it, added] = level_.emplace(key(x), top);
+      if (!added && it->second < top) it->second = top;
+    }
+  }
+  // Depth of world point x below the level of its column or of the nearest
+  // column with fluid (within 8 columns); 0 where none or above the level.
+  Real depth(const Vec3& x) const {
+    const auto k = key(x);
+    for (long r = 0; r <= 8; ++r)
+      for (long i = -r; i <= r; ++i)
+        for (long j = (Dim == 3 ? -r : 0); j <= (Dim == 3 ? r : 0); ++j) {
+          if (std::max(std::abs(i), std::abs(j)) != r) continue;
+          auto it = level_.find({k[0] + i, k[1] + j});
+          if (it != level_.end()) return std::max(0.0, it->second - x[2]);
+        }
+    return 0.0;
+  }
+
+ private:
+  std::array<long, 2> key(const Vec3& x) const {
+    return {static_cast<long>(std::floor((x[0] - origin_[0]) / dp_)),
+            Dim == 3 ? static_cast<long>(std::floor((x[1] - origin_[1]) / dp_)) : 0L};
+  }
+  Vec3 origin_;
+  Real dp_;
+  std::map<std::array<long, 2>, Real> level_;
+};
+
 }  // namespace
 
 template <int Dim>
@@ -133,6 +176,9 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
 
   auto& ps = setup.particles;
   const auto& o = setup.scheme;
+  const ColumnLevels<Dim> levels(ps, s.domain.tank.min, o.dp);
+  const TaitEquationOfState eos{o.rho0, o.c0, o.gamma};
+  const Real g_down = -s.gravity[2];
   std::map<std::string, int> index;
   std::vector<std::string> names;
   std::vector<BodyShell> shells;
@@ -178,8 +224,10 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
     const Mat3 R = descs[b].orientation.toRotationMatrix();
     for (std::size_t k = 0; k < sh.local.size(); ++k) {
       sh.ids.push_back(static_cast<int>(ps.size()));
-      ps.add(from_world3<Dim>(descs[b].position + R * sh.local[k]), Vec<Dim>::Zero(), o.rho0, m,
-             ParticleKind::Body, static_cast<int>(b), from_world3<Dim>(R * sh.normal[k]));
+      const Vec3 x = descs[b].position + R * sh.local[k];
+      const Real rho = g_down > 0.0 ? eos.density(o.rho0 * g_down * levels.depth(x)) : o.rho0;
+      ps.add(from_world3<Dim>(x), Vec<Dim>::Zero(), rho, m, ParticleKind::Body,
+             static_cast<int>(b), from_world3<Dim>(R * sh.normal[k]));
     }
   }
   std::vector<std::string> mooring_names;
@@ -213,9 +261,14 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
   const WrenchMethod method = s.coupling.force == ForceMethod::Pairwise
                                   ? WrenchMethod::Pairwise
                                   : WrenchMethod::PressureIntegration;
+  CouplingSettings cs;
+  cs.method = method;
+  cs.interval_steps = s.coupling.interval_steps;
+  cs.body_substeps = s.coupling.body_substeps;
+  cs.rho0 = o.rho0;
+  cs.gravity = s.gravity;
   return std::make_unique<RigidBodyCoupling<Dim>>(std::move(engine), names, mooring_names,
-                                                  mooring_bodies, std::move(shells), method,
-                                                  s.coupling.interval_steps);
+                                                  mooring_bodies, std::move(shells), cs);
 }
 
 template std::unique_ptr<BodyCoupling<2>> make_body_coupling<2>(const SceneConfig&, FluidSetup<2>&);

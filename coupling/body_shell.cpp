@@ -1,11 +1,14 @@
 #include "coupling/body_shell.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace floatsph {
 
 Real fluid_clearance(const ShellPlacement& p) {
-  return p.layout == ShellLayout::Surface ? 0.5 * p.dp : 0.0;
+  // Lattice layout: the shell takes the nodes below this distance and the
+  // fluid keeps the others, so that no node is both (d = 0 exactly).
+  return p.layout == ShellLayout::Surface ? (0.5 - 1e-6) * p.dp : 1e-6 * p.dp;
 }
 
 namespace {
@@ -21,6 +24,7 @@ void surface_shell(const Shape& shape, const Vec3& com, const ShellPlacement& p,
       s.local.push_back(q - com);
       s.normal.push_back(sp.normal);
       s.area.push_back(l == 0 ? sp.area : 0.0);
+      s.depth.push_back(depth);
     }
   }
 }
@@ -51,11 +55,12 @@ void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c,
         if (p.dimension == 2) w[1] = 0.0;
         const Vec3 q = Rinv * (w - c) + com;
         const Real d = shape.signed_distance(q);
-        if (d > 0.0 || d <= -p.layers * p.dp) continue;
+        if (d >= fluid_clearance(p) || d <= -p.layers * p.dp) continue;
         if (d > -p.dp) outer.push_back(s.local.size());
         s.local.push_back(q - com);
         s.normal.push_back(shape.closest_surface_point(q).normal);
         s.area.push_back(0.0);
+        s.depth.push_back(std::max(-d, 0.0));
       }
   // The outer nodes share the surface equally.
   const Real share = outer.empty() ? 0.0 : shape.surface_measure() / outer.size();

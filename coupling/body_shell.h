@@ -17,6 +17,7 @@ struct BodyShell {
   std::vector<Vec3> local;   // x0: body coordinates relative to the centre of mass
   std::vector<Vec3> normal;  // outward unit normal, body axes
   std::vector<Real> area;    // surface share (outer layer; 0 for inner layers)
+  std::vector<Real> depth;   // distance below the surface along the normal (>= 0)
   std::vector<int> ids;      // particle ids in the ParticleSet
 };
 
@@ -38,7 +39,9 @@ BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,
                       const Eigen::Quaterniond& R, const ShellPlacement& placement);
 
 // Signed distance below which a fluid node is removed: it lies inside the
-// body or too close to the shell (surface layout: within dp/2 of the surface).
+// body or too close to the shell (surface layout: closer than dp/2 to the
+// surface; a node exactly dp/2 away, one spacing from the outer shell layer,
+// stays, whatever the rounding of the distance).
 Real fluid_clearance(const ShellPlacement& placement);
 
 }  // namespace floatsph

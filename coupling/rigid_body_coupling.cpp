@@ -11,46 +11,62 @@ RigidBodyCoupling<Dim>::RigidBodyCoupling(std::unique_ptr<BodyEngine> engine,
                                           std::vector<std::string> body_names,
                                           std::vector<std::string> mooring_names,
                                           std::vector<int> mooring_bodies,
-                                          std::vector<BodyShell> shells, WrenchMethod method,
-                                          int interval_steps)
+                                          std::vector<BodyShell> shells, CouplingSettings settings)
     : engine_(std::move(engine)),
       names_(std::move(body_names)),
       mooring_names_(std::move(mooring_names)),
       mooring_bodies_(std::move(mooring_bodies)),
       shells_(std::move(shells)),
-      method_(method),
-      interval_steps_(std::max(1, interval_steps)) {
+      settings_(settings) {
+  settings_.interval_steps = std::max(1, settings_.interval_steps);
+  settings_.body_substeps = std::max(1, settings_.body_substeps);
   const int n = body_count();
   start_.resize(n);
   for (int b = 0; b < n; ++b) start_[b] = engine_->state(b);
   accumulated_.assign(n, Wrench{});
   last_.assign(n, Wrench{});
+  last_pairwise_.assign(n, Wrench{});
+  last_pressure_.assign(n, Wrench{});
+}
+
+template <int Dim>
+RigidPose RigidBodyCoupling<Dim>::pose_at(int b, Real t) const {
+  // Constant accelerations from the state at the interval's start: exact
+  // for fixed bodies and for prescribed ones at the interval ends, second
+  // order in tau for free bodies (their new state replaces it at the end).
+  const BodyState& s = start_[b];
+  const Real tau = t - interval_start_;
+  RigidPose p;
+  const Vec3 turn = tau * s.angular_velocity + (0.5 * tau * tau) * s.angular_acceleration;
+  const Real angle = turn.norm();
+  Eigen::Quaterniond R = s.orientation;
+  if (angle != 0.0) R = Eigen::Quaterniond(Eigen::AngleAxisd(angle, turn / angle)) * R;
+  p.rotation = R.normalized().toRotationMatrix();
+  p.center = s.position + tau * s.linear_velocity + (0.5 * tau * tau) * s.linear_acceleration;
+  p.velocity = s.linear_velocity + tau * s.linear_acceleration;
+  p.angular_velocity = s.angular_velocity + tau * s.angular_acceleration;
+  p.acceleration = s.linear_acceleration;
+  p.angular_acceleration = s.angular_acceleration;
+  return p;
 }
 
 template <int Dim>
 void RigidBodyCoupling<Dim>::place_shells(Real t, ParticleSet<Dim>& ps) {
   const double t0 = omp_get_wtime();
-  const Real tau = t - interval_start_;
   for (int b = 0; b < body_count(); ++b) {
-    const BodyState& s = start_[b];
-    const Vec3& w = s.angular_velocity;
-    const Real wn = w.norm();
-    Eigen::Quaterniond R = s.orientation;
-    if (wn * tau != 0.0) R = Eigen::Quaterniond(Eigen::AngleAxisd(wn * tau, w / wn)) * R;
-    const Mat3 Rm = R.toRotationMatrix();
-    const Vec3 c = s.position + tau * s.linear_velocity + (0.5 * tau * tau) * s.linear_acceleration;
-    const Vec3 v = s.linear_velocity + tau * s.linear_acceleration;
+    const RigidPose p = pose_at(b, t);
+    const Vec3& w = p.angular_velocity;
     const BodyShell& sh = shells_[b];
     const int m = static_cast<int>(sh.ids.size());
 #pragma omp parallel for schedule(static) if (m > 4096)
     for (int k = 0; k < m; ++k) {
       const int i = ps.index_of_id[sh.ids[k]];
-      const Vec3 r = Rm * sh.local[k];
-      ps.position[i] = from_world3<Dim>(c + r);
-      ps.velocity[i] = from_world3<Dim>(v + w.cross(r));
+      const Vec3 r = p.rotation * sh.local[k];
+      ps.position[i] = from_world3<Dim>(p.center + r);
+      ps.velocity[i] = from_world3<Dim>(p.velocity + w.cross(r));
       ps.boundary_acceleration[i] = from_world3<Dim>(
-          s.linear_acceleration + s.angular_acceleration.cross(r) + w.cross(w.cross(r)));
-      ps.boundary_normal[i] = from_world3<Dim>(Rm * sh.normal[k]);
+          p.acceleration + p.angular_acceleration.cross(r) + w.cross(w.cross(r)));
+      ps.boundary_normal[i] = from_world3<Dim>(p.rotation * sh.normal[k]);
     }
   }
   seconds_ += omp_get_wtime() - t0;
@@ -58,26 +74,42 @@ void RigidBodyCoupling<Dim>::place_shells(Real t, ParticleSet<Dim>& ps) {
 
 template <int Dim>
 std::vector<Wrench> RigidBodyCoupling<Dim>::fluid_wrenches(const ParticleSet<Dim>& ps,
-                                                           const Derivatives<Dim>& d) const {
+                                                           const Derivatives<Dim>& d,
+                                                           WrenchMethod method,
+                                                           Real t_eval) const {
   std::vector<Wrench> out(body_count());
   for (int b = 0; b < body_count(); ++b) {
     const BodyShell& sh = shells_[b];
-    const Mat3 Rm = engine_->state(b).orientation.toRotationMatrix();
-    Wrench w;
+    const RigidPose pose = pose_at(b, t_eval);
+    const Mat3& Rm = pose.rotation;
+    const Vec3& w = pose.angular_velocity;
+    Wrench wr;
     for (std::size_t k = 0; k < sh.ids.size(); ++k) {
       const int i = ps.index_of_id[sh.ids[k]];
+      const Vec3 r = Rm * sh.local[k];
       Vec3 f;
-      if (method_ == WrenchMethod::Pairwise) {
+      if (method == WrenchMethod::Pairwise) {
         f = to_world3<Dim>(d.boundary_force[i]);
       } else {
-        // Seed paper eq. 3: F = sum_j p_j a_j N_j, the fluid pushing along -n_outward.
+        // Seed paper eq. 3: F = sum_j p_j a_j N_j, the fluid pushing along
+        // -n_outward, with the exact geometric normal N_j.
         if (sh.area[k] == 0.0) continue;
-        f = -(ps.pressure[i] * sh.area[k]) * (Rm * sh.normal[k]);
+        const Vec3 n = Rm * sh.normal[k];
+        Real p = ps.pressure[i];
+        if (settings_.pressure_at_surface) {
+          // From the particle to its surface point, depth along n, with the
+          // pressure gradient of a fluid moving with the wall:
+          // grad p = rho0 (g - a_w).
+          const Vec3 a_w = pose.acceleration + pose.angular_acceleration.cross(r) +
+                           w.cross(w.cross(r));
+          p += settings_.rho0 * sh.depth[k] * (settings_.gravity - a_w).dot(n);
+        }
+        f = -(p * sh.area[k]) * n;
       }
-      w.force += f;
-      w.moment += (Rm * sh.local[k]).cross(f);
+      wr.force += f;
+      wr.moment += r.cross(f);
     }
-    out[b] = w;
+    out[b] = wr;
   }
   return out;
 }
@@ -86,17 +118,23 @@ template <int Dim>
 void RigidBodyCoupling<Dim>::after_fluid_step(Real t, Real dt, const ParticleSet<Dim>& ps,
                                               const Derivatives<Dim>& d) {
   const double t0 = omp_get_wtime();
-  last_ = fluid_wrenches(ps, d);
+  // Both integrators evaluate their last forces at the half step, and update
+  // the fluid velocities with those: the shells stood at t - dt/2.
+  const Real t_eval = t - 0.5 * dt;
+  last_pairwise_ = fluid_wrenches(ps, d, WrenchMethod::Pairwise, t_eval);
+  last_pressure_ = fluid_wrenches(ps, d, WrenchMethod::PressureIntegration, t_eval);
+  last_ = settings_.method == WrenchMethod::Pairwise ? last_pairwise_ : last_pressure_;
   for (int b = 0; b < body_count(); ++b) {
     accumulated_[b].force += dt * last_[b].force;
     accumulated_[b].moment += dt * last_[b].moment;
   }
   accumulated_dt_ += dt;
-  if (++steps_in_interval_ >= interval_steps_) {
+  if (++steps_in_interval_ >= settings_.interval_steps) {
     for (int b = 0; b < body_count(); ++b)
       engine_->set_fluid_wrench(b, accumulated_[b].force / accumulated_dt_,
                                 accumulated_[b].moment / accumulated_dt_);
-    engine_->advance(accumulated_dt_);
+    const int n = settings_.body_substeps;
+    for (int k = 0; k < n; ++k) engine_->advance(accumulated_dt_ / n);
     for (int b = 0; b < body_count(); ++b) {
       start_[b] = engine_->state(b);
       accumulated_[b] = Wrench{};
@@ -111,15 +149,18 @@ void RigidBodyCoupling<Dim>::after_fluid_step(Real t, Real dt, const ParticleSet
 template <int Dim>
 void RigidBodyCoupling<Dim>::record(Real t, CsvSeries& bodies, CsvSeries& moorings) const {
   for (int b = 0; b < body_count(); ++b) {
-    const BodyState s = engine_->state(b);
-    const Real tau = t - interval_start_;
-    // Mid-interval rows use the same extrapolation that places the shells.
-    const Vec3 x = s.position + tau * s.linear_velocity;
+    // Mid-interval rows use the same extrapolation that places the shells
+    // (at an interval's end it is the engine's state itself).
+    const RigidPose p = pose_at(b, t);
+    Eigen::Quaterniond q = start_[b].orientation;
+    if (t != interval_start_) {
+      q = Eigen::Quaterniond(p.rotation).normalized();
+      if (q.dot(start_[b].orientation) < 0.0) q.coeffs() = -q.coeffs();  // same hemisphere
+    }
     const Wrench& w = last_[b];
-    bodies.add_row({t, names_[b], x[0], x[1], x[2], s.orientation.w(), s.orientation.x(),
-                    s.orientation.y(), s.orientation.z(), s.linear_velocity[0],
-                    s.linear_velocity[1], s.linear_velocity[2], s.angular_velocity[0],
-                    s.angular_velocity[1], s.angular_velocity[2], w.force[0], w.force[1],
+    bodies.add_row({t, names_[b], p.center[0], p.center[1], p.center[2], q.w(), q.x(), q.y(),
+                    q.z(), p.velocity[0], p.velocity[1], p.velocity[2], p.angular_velocity[0],
+                    p.angular_velocity[1], p.angular_velocity[2], w.force[0], w.force[1],
                     w.force[2], w.moment[0], w.moment[1], w.moment[2]});
   }
   for (int m = 0; m < mooring_count(); ++m) {

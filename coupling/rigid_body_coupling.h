@@ -1,7 +1,13 @@
 // Couples body shells to a BodyEngine: every coupling interval of N fluid
 // steps the fluid wrench, averaged over the interval, goes to the engine,
 // which advances and returns poses; within the interval the shells follow
-// the rigid motion extrapolated from the pose at the interval's start.
+// the rigid motion extrapolated from the state at the interval's start.
+//
+// Momentum: the wrench of a step is taken from the step's last force
+// evaluation (the half step of both integrators), which is the one that
+// updates the fluid velocities, and the engine receives its time integral
+// over the interval. With pairwise forces the body thus gains exactly the
+// impulse the fluid loses (to round-off), whatever the interval.
 #pragma once
 
 #include <memory>
@@ -21,12 +27,35 @@ struct Wrench {
   Vec3 moment = Vec3::Zero();  // about the centre of mass
 };
 
+// A body's rigid placement at one time: centre of mass, rotation (shape
+// axes -> world), twist and accelerations.
+struct RigidPose {
+  Vec3 center = Vec3::Zero();
+  Mat3 rotation = Mat3::Identity();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+  Vec3 acceleration = Vec3::Zero();
+  Vec3 angular_acceleration = Vec3::Zero();
+};
+
+struct CouplingSettings {
+  WrenchMethod method = WrenchMethod::Pairwise;
+  int interval_steps = 1;  // fluid steps per body advance
+  int body_substeps = 1;   // advance() calls per interval (each subdivided by the engine)
+  Real rho0 = 1000.0;      // fluid rest density (surface pressure of pressure integration)
+  Vec3 gravity = Vec3::Zero();
+  // Pressure integration: take each outer shell particle's pressure to the
+  // surface point it stands for (p + rho0 (g - a_w) . n depth), rather than
+  // at the particle, dp/2 inside the surface (the seed's form, `false`).
+  bool pressure_at_surface = true;
+};
+
 template <int Dim>
 class RigidBodyCoupling final : public BodyCoupling<Dim> {
  public:
   RigidBodyCoupling(std::unique_ptr<BodyEngine> engine, std::vector<std::string> body_names,
                     std::vector<std::string> mooring_names, std::vector<int> mooring_bodies,
-                    std::vector<BodyShell> shells, WrenchMethod method, int interval_steps);
+                    std::vector<BodyShell> shells, CouplingSettings settings);
 
   void place_shells(Real t, ParticleSet<Dim>& ps) override;
   void after_fluid_step(Real t, Real dt, const ParticleSet<Dim>& ps,
@@ -36,23 +65,32 @@ class RigidBodyCoupling final : public BodyCoupling<Dim> {
   int mooring_count() const override { return static_cast<int>(mooring_names_.size()); }
   double body_seconds() const override { return seconds_; }
 
-  // The fluid wrench on body b over the last fluid step.
+  // The fluid wrench on body b over the last fluid step, by the scene's
+  // method, and by each method (both are reduced every step; it is cheap).
   const Wrench& last_wrench(int b) const { return last_[b]; }
+  const Wrench& last_wrench(int b, WrenchMethod m) const {
+    return m == WrenchMethod::Pairwise ? last_pairwise_[b] : last_pressure_[b];
+  }
   const BodyEngine& engine() const { return *engine_; }
+  BodyEngine& engine() { return *engine_; }
   const BodyShell& shell(int b) const { return shells_[b]; }
-  // Computes the fluid wrench on every body from the current derivatives.
-  std::vector<Wrench> fluid_wrenches(const ParticleSet<Dim>& ps, const Derivatives<Dim>& d) const;
+  const CouplingSettings& settings() const { return settings_; }
+  // Placement of body b at time t (extrapolated within the current interval).
+  RigidPose pose_at(int b, Real t) const;
+  // The fluid wrench on every body from derivatives evaluated with the
+  // shells placed at time t_eval.
+  std::vector<Wrench> fluid_wrenches(const ParticleSet<Dim>& ps, const Derivatives<Dim>& d,
+                                     WrenchMethod method, Real t_eval) const;
 
  private:
   std::unique_ptr<BodyEngine> engine_;
   std::vector<std::string> names_, mooring_names_;
   std::vector<int> mooring_bodies_;
   std::vector<BodyShell> shells_;
-  WrenchMethod method_;
-  int interval_steps_;
+  CouplingSettings settings_;
   std::vector<BodyState> start_;  // state at the start of the interval
   Real interval_start_ = 0.0;
-  std::vector<Wrench> accumulated_, last_;
+  std::vector<Wrench> accumulated_, last_, last_pairwise_, last_pressure_;
   Real accumulated_dt_ = 0.0;
   int steps_in_interval_ = 0;
   double seconds_ = 0.0;

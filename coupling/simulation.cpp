@@ -209,6 +209,9 @@ int run_dim(const SceneConfig& scene, RunOptions options) {
                  ps.count(ParticleKind::Body), sim.solver().options().dp, sim.solver().options().h,
                  sim.solver().options().c0, options.out_dir.c_str());
   RunResult r = sim.run();
+  // A failed run is an error: its message goes to stderr too (the summary
+  // below is on stdout).
+  if (r.exit_code != 0) std::fprintf(stderr, "floatsph: %s\n", r.message.c_str());
   const auto& tm = sim.solver().timings();
   const double total = tm.neighbor_search + tm.forces + tm.update + tm.boundary_motion;
   std::printf("%s: %s\n", scene.name.c_str(), r.exit_code == 0 ? "finished" : "FAILED");

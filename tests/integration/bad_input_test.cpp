@@ -156,12 +156,11 @@ TEST(BadInput, MalformedYaml) {
   EXPECT_TRUE(line_named) << b.result.err;
 }
 
-TEST(BadInput, MalformedYamlTab) {
+TEST(BadInput, MalformedYamlMapValue) {
   TempDir tmp;
-  const std::string scene = replace_line(kValid, 5, "  dp: [0.05");
-  const BadRun b = run_scene(tmp, scene);
-  expect_bad(b, {"scene.yaml:"});
-  EXPECT_NE(b.result.err.find(":5:"), std::string::npos) << b.result.err;
+  // A second ':' on line 5.
+  expect_bad(run_scene(tmp, replace_line(kValid, 5, "  dp: 0.05: 3")),
+             {"scene.yaml:5:", "malformed YAML"});
 }
 
 TEST(BadInput, MissingFile) {

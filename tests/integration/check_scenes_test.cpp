@@ -14,7 +14,7 @@ namespace {
 
 std::vector<fs::path> shipped_scenes() {
   std::vector<fs::path> files;
-  for (const fs::path dir : {source_dir() / "configs", source_dir() / "configs" / "paper"}) {
+  for (const fs::path& dir : {source_dir() / "configs", source_dir() / "configs" / "paper"}) {
     if (!fs::is_directory(dir)) continue;
     for (const auto& e : fs::directory_iterator(dir)) {
       const auto ext = e.path().extension();

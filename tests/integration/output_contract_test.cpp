@@ -61,7 +61,9 @@ TEST(OutputContract, DamBreak2dShortRun) {
   EXPECT_NEAR(static_cast<double>(p.rows.size()), 51.0, 1.0);
   for (std::size_t i = 0; i < p.rows.size(); ++i) {
     EXPECT_EQ(p.widths[i], p.header.size()) << "row " << i;
-    if (i > 0) EXPECT_GT(p.rows[i][0], p.rows[i - 1][0]);
+    if (i > 0) {
+      EXPECT_GT(p.rows[i][0], p.rows[i - 1][0]);
+    }
   }
   EXPECT_DOUBLE_EQ(p.rows.front()[0], 0.0);
   EXPECT_NEAR(p.rows.back()[0], 0.05, 1e-12);

@@ -19,7 +19,8 @@ TEST(Threads, OneAndTwoThreadsAreBitIdentical) {
     const fs::path out = tmp / (std::string("out_") + threads);
     const CommandResult r =
         run_floatsph({"run", scene, "--out", out.string(), "--threads", threads, "--quiet", "--set",
-                      "time.end=0.04", "--set", "time.output_interval=0.04"},
+                      "time.end=0.05", "--set", "time.output_interval=0.05", "--set",
+                      "fluid.dp=0.04"},
                      tmp.path());
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return out;
@@ -33,7 +34,7 @@ TEST(Threads, OneAndTwoThreadsAreBitIdentical) {
   const std::string v1 = read_text(one / "particles" / "particles_00001.vtu");
   const std::string v2 = read_text(two / "particles" / "particles_00001.vtu");
   ASSERT_GT(v1.size(), 1000u);
-  EXPECT_TRUE(v1 == v2) << "the t = 0.04 s snapshot differs between 1 and 2 threads";
+  EXPECT_TRUE(v1 == v2) << "the t = 0.05 s snapshot differs between 1 and 2 threads";
   const Json s1 = parse_json(read_text(one / "summary.json"));
   const Json s2 = parse_json(read_text(two / "summary.json"));
   EXPECT_EQ(s1["threads"].number, 1);

@@ -24,10 +24,10 @@ CASES = {
     "wedge_45_forced": dict(kind="wedge_forced", beta=45, coarse=0.01, study=0.0025),
     "wedge_60_forced": dict(kind="wedge_forced", beta=60, coarse=0.01, study=0.0025),
     "wedge_30_free_fall": dict(kind="wedge_free_fall", beta=30, coarse=0.01, study=0.01),
-    "cylinder_entry_500": dict(kind="cylinder_entry", rho_b=500, coarse=0.0065, study=0.0065),
-    "cylinder_entry_1000": dict(kind="cylinder_entry", rho_b=1000, coarse=0.0065, study=0.0065),
+    "cylinder_entry_500": dict(kind="cylinder_entry", rho_b=500, coarse=0.0085, study=0.0065),
+    "cylinder_entry_1000": dict(kind="cylinder_entry", rho_b=1000, coarse=0.0085, study=0.0065),
     "cylinder_exit_forced": dict(kind="cylinder_exit", coarse=0.04, study=0.02),
-    "cylinder_buoyant_rise": dict(kind="buoyant", coarse=0.04, study=0.0175),
+    "cylinder_buoyant_rise": dict(kind="buoyant", coarse=0.05, study=0.0175),
 }
 
 
@@ -144,7 +144,7 @@ def analyse_wedge_forced(case, out_dir, summary, dp):
     ax[0].axhline(cs_W, color="k", ls="--", label="Wagner (pi^2/2) cot b")
     ax[0].axhline(cs_vK, color="gray", ls=":", label="von Karman pi cot b")
     ax[0].axvspan(lo / h_chine, hi / h_chine, color="y", alpha=0.2, label="averaging range")
-    ax[0].set_ylim(0, 2.5 * cs_W)
+    ax[0].set_ylim(0, max(2.5 * cs_W, 1.5 * cs_m))
     ax[0].set_xlabel("h / h_chine")
     ax[0].set_ylabel("Cs")
     ax[0].legend(fontsize=7)

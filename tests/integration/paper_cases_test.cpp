@@ -1,0 +1,211 @@
+// The study's cases (configs/paper/) at the coarse validation level, checked
+// against their targets with looser bounds than tools/validate.py applies
+// (the full comparison lives in tools/validate.py and tools/convergence.py).
+//
+// Bounds at the coarse level (stated here and in tools/VALIDATION.md):
+// - cylinder_entry_500, dp = 8.5 mm (D/dp = 13): RMS penetration error
+//   against the experiment at most max(2 x the published delta+-SPH RMS,
+//   0.10 D); target at the study level: <= the delta+-SPH RMS.
+// - wedge_30_free_fall, dp = 10 mm: velocity inside the momentum bounds
+//   widened by 5 % of V0 while Wagner's c is below the half-breadth
+//   (target: inside, 0.5 %); impulse of the fluid force minus the weight
+//   equal to the body's momentum change within 5 % (target 2 %); peak
+//   keel pressure within 30 % of Wagner's 102.9 kPa (target 15 %).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kG = 9.81;
+constexpr double kRho = 1000.0;
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int col(const std::string& name) const {
+    for (size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+  std::vector<double> numbers(const std::string& name) const {
+    std::vector<double> out;
+    const int c = col(name);
+    if (c < 0) return out;
+    for (const auto& r : rows) out.push_back(std::stod(r[static_cast<size_t>(c)]));
+    return out;
+  }
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+Table read_csv(const fs::path& p) {
+  Table t;
+  std::ifstream f(p);
+  std::string line;
+  if (std::getline(f, line)) t.header = split(line);
+  while (std::getline(f, line))
+    if (!line.empty()) t.rows.push_back(split(line));
+  return t;
+}
+
+// Two-column reference file without a header, sorted by the first column.
+std::vector<std::pair<double, double>> read_points(const fs::path& p) {
+  std::vector<std::pair<double, double>> out;
+  std::ifstream f(p);
+  std::string line;
+  while (std::getline(f, line)) {
+    const auto c = split(line);
+    if (c.size() >= 2) out.emplace_back(std::stod(c[0]), std::stod(c[1]));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+double interp(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  if (at <= x.front()) return y.front();
+  if (at >= x.back()) return y.back();
+  const size_t k = static_cast<size_t>(std::upper_bound(x.begin(), x.end(), at) - x.begin());
+  const double w = (at - x[k - 1]) / (x[k] - x[k - 1]);
+  return y[k - 1] + w * (y[k] - y[k - 1]);
+}
+
+// RMS of curve - points at the points' abscissae inside the curve's range.
+double rms_against(const std::vector<std::pair<double, double>>& pts, const std::vector<double>& x,
+                   const std::vector<double>& y, int* used) {
+  double s = 0;
+  int n = 0;
+  for (const auto& [px, py] : pts) {
+    if (px < x.front() || px > x.back()) continue;
+    const double d = interp(x, y, px) - py;
+    s += d * d;
+    ++n;
+  }
+  if (used) *used = n;
+  return n ? std::sqrt(s / n) : NAN;
+}
+
+double crossing_time(const std::vector<double>& t, const std::vector<double>& y, double level) {
+  for (size_t k = 0; k < y.size(); ++k)
+    if (y[k] <= level) {
+      if (k == 0) return t[0];
+      return t[k - 1] + (y[k - 1] - level) / (y[k - 1] - y[k]) * (t[k] - t[k - 1]);
+    }
+  return NAN;
+}
+
+fs::path run_case(const std::string& name, double dp) {
+  const fs::path out = fs::temp_directory_path() / ("floatsph_paper_" + name + "_" +
+                                                    std::to_string(static_cast<long>(::getpid())));
+  fs::remove_all(out);
+  const std::string scene = std::string(FLOATSPH_SOURCE_DIR) + "/configs/paper/" + name + ".yaml";
+  std::ostringstream cmd;
+  cmd << '"' << FLOATSPH_BINARY << "\" run \"" << scene << "\" --out \"" << out.string()
+      << "\" --threads 1 --set fluid.dp=" << dp << " --set output.particles=false > \""
+      << out.string() << ".log\" 2>&1";
+  const int rc = std::system(cmd.str().c_str());
+  EXPECT_EQ(rc, 0) << cmd.str() << " (log in " << out.string() << ".log)";
+  return out;
+}
+
+TEST(PaperCases, CylinderEntry500CoarseFollowsExperiment) {
+  const double dp = 0.0085, R = 0.055, D = 2 * R, surface = 0.30;  // as configs/paper/cylinder_entry_500.yaml
+  const fs::path out = run_case("cylinder_entry_500", dp);
+  const Table b = read_csv(out / "bodies.csv");
+  ASSERT_GT(b.rows.size(), 10u);
+  const auto t = b.numbers("t"), z = b.numbers("z");
+  std::vector<double> low(z.size());
+  for (size_t i = 0; i < z.size(); ++i) low[i] = z[i] - R;
+  const double t0 = crossing_time(t, low, surface);
+  ASSERT_TRUE(std::isfinite(t0));
+  std::vector<double> T, P;
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t0) {
+      T.push_back((t[i] - t0) * std::sqrt(kG / D));
+      P.push_back((surface - low[i]) / D);
+    }
+  const fs::path ref = fs::path(FLOATSPH_SHARED_DIR) / "reference" / "cylinder_entry";
+  const auto exp = read_points(ref / "rho500_experimental.csv");
+  const auto sph = read_points(ref / "rho500_SPH.csv");
+  std::vector<double> sx, sy;
+  for (const auto& [x, y] : sph) sx.push_back(x), sy.push_back(y);
+  int n_ours = 0, n_pub = 0;
+  const double ours = rms_against(exp, T, P, &n_ours);
+  const double pub = rms_against(exp, sx, sy, &n_pub);
+  EXPECT_GE(n_ours, 5);
+  EXPECT_LE(ours, std::max(2.0 * pub, 0.10))
+      << "RMS penetration error " << ours << " D vs delta+-SPH " << pub << " D; final penetration "
+      << P.back() << " D at T = " << T.back();
+  fs::remove_all(out);
+}
+
+TEST(PaperCases, WedgeFreeFallCoarseMomentumAndPressure) {
+  // as configs/paper/wedge_30_free_fall.yaml
+  const double dp = 0.01, M = 241, V0 = 6.15, b = 0.5, beta = 30 * kPi / 180, surface = 1.0;
+  const double keel_offset = 2.0 / 3.0 * 0.5 * b * std::tan(beta);  // centroid above the keel
+  const double cot = 1 / std::tan(beta);
+  const fs::path out = run_case("wedge_30_free_fall", dp);
+  const Table bt = read_csv(out / "bodies.csv");
+  ASSERT_GT(bt.rows.size(), 10u);
+  const auto t = bt.numbers("t"), z = bt.numbers("z"), vz = bt.numbers("vz"), fz = bt.numbers("fz");
+  std::vector<double> keel(z.size());
+  for (size_t i = 0; i < z.size(); ++i) keel[i] = z[i] - keel_offset;
+  const double t0 = crossing_time(t, keel, surface);
+  ASSERT_TRUE(std::isfinite(t0));
+  const double vc = -interp(t, vz, t0);
+  int inside = 0, wet = 0;
+  double worst = -1e9;
+  for (size_t i = 0; i < t.size(); ++i) {
+    const double h = std::max(0.0, surface - keel[i]), tc = t[i] - t0;
+    if (tc <= 0 || 0.5 * kPi * h * cot >= 0.5 * b) continue;
+    const double cw = 0.5 * kPi * h * cot, ck = std::min(h * cot, 0.5 * b);
+    const double vw = (M * vc + M * kG * tc) / (M + 0.5 * kPi * kRho * cw * cw);
+    const double vk = (M * vc + M * kG * tc) / (M + 0.5 * kPi * kRho * ck * ck);
+    const double v = -vz[i];
+    ++wet;
+    worst = std::max(worst, std::max(vw - v, v - vk));
+    if (v >= vw - 0.05 * V0 && v <= vk + 0.05 * V0) ++inside;
+  }
+  EXPECT_GT(wet, 20);
+  EXPECT_EQ(inside, wet) << "velocity outside the momentum bounds (+-5% V0) by up to " << worst << " m/s";
+  // Newton on the body: impulse of (F - M g) = M dV, contact to end.
+  double imp = 0;
+  size_t first = 0;
+  while (first < t.size() && t[first] < t0) ++first;
+  for (size_t i = first + 1; i < t.size(); ++i)
+    imp += 0.5 * (fz[i] + fz[i - 1] - 2 * M * kG) * (t[i] - t[i - 1]);
+  const double dmom = M * (vz.back() - vz[first]);
+  EXPECT_NEAR(imp / dmom, 1.0, 0.05) << "impulse " << imp << " vs M dV " << dmom;
+  // Peak keel pressure from the fixed keel-line probes at depth >= 2 dp.
+  const Table pr = read_csv(out / "probes.csv");
+  double pmax = 0;
+  for (size_t c = 0; c < pr.header.size(); ++c) {
+    const std::string& name = pr.header[c];
+    if (name.rfind("keel_p_", 0) != 0) continue;
+    if (std::stoi(name.substr(7)) / 1000.0 < 2 * dp) continue;
+    for (const auto& r : pr.rows) pmax = std::max(pmax, std::stod(r[c]));
+  }
+  const double pw = 0.5 * kRho * V0 * V0 * kPi * cot;  // 102.9 kPa
+  EXPECT_NEAR(pmax / pw, 1.0, 0.30) << "peak keel pressure " << pmax << " Pa vs Wagner " << pw;
+  fs::remove_all(out);
+}
+
+}  // namespace

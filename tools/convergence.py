@@ -1,0 +1,170 @@
+#!/usr/bin/python3
+"""Run time against error: each case at three resolutions, with the paper
+preset (coupling interval 10, the study's), the paper preset with coupling
+interval 1, and the modern preset.
+
+  /usr/bin/python3 tools/convergence.py [--base coarse|study] [--factors 2,1.41421,1] [--out convergence]
+                                        [--variants paper,paper_interval1,modern] [CASE ...]
+
+dp = base dp x factor. Writes OUT/CONVERGENCE.md, OUT/convergence.csv and
+OUT/CASE_error_vs_time.png. Error is the case's first scored metric
+against its reference (see validate.py); where a case has no reference
+data (the forced exit) or no finite error, the error is the RMS difference
+of its main time series against the finest run of the same variant, and
+the table says so."""
+import argparse
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import numpy as np  # noqa: E402
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from floatsph_validation import cases, runner  # noqa: E402
+from validate import run_and_analyse  # noqa: E402
+
+# The modern preset, written out key by key: the scenes state the study's
+# scheme keys explicitly, and explicit keys override a preset (KEYS.md), so
+# `--set scheme.preset=modern` alone would keep the paper's kernel etc.
+MODERN = ["scheme.preset=modern", "scheme.kernel=wendland_c2",
+          "scheme.coefh=%.7g" % (1.5 / math.sqrt(2)),  # h = 1.5 dp in 2D
+          "scheme.viscosity.model=artificial", "scheme.viscosity.alpha=0.01",
+          "scheme.density_diffusion.model=fourtakas", "scheme.density_diffusion.delta=0.1",
+          "scheme.integrator=symplectic", "scheme.xsph.enabled=false", "scheme.shepard_every=0",
+          "scheme.tensile_correction.enabled=false", "coupling.force=pairwise",
+          "coupling.interval_steps=1", "bodies.0.shell.placement=surface"]
+VARIANTS = {
+    "paper": [],
+    "paper_interval1": ["coupling.interval_steps=1"],
+    "modern": MODERN,
+}
+
+# Series compared against the finest run when there is no reference data.
+SERIES = {"cylinder_exit": ("t", "layer_over_top"), "wedge_forced": ("t", "Fz"),
+          "wedge_free_fall": ("t", "V_down"), "cylinder_entry": ("T_sqrt_g_over_D", "penetration_over_D"),
+          "buoyant": ("t", "z")}
+
+
+def read_series(out_dir, xk, yk):
+    import csv
+    p = os.path.join(out_dir, "series.csv")
+    if not os.path.isfile(p):
+        return None
+    xs, ys = [], []
+    with open(p) as f:
+        for r in csv.DictReader(f):
+            try:
+                x, y = float(r[xk]), float(r[yk])
+            except (KeyError, ValueError):
+                continue
+            if np.isfinite(x) and np.isfinite(y):
+                xs.append(x)
+                ys.append(y)
+    return np.array(xs), np.array(ys)
+
+
+def series_rms(a, b):
+    if a is None or b is None or len(a[0]) < 2 or len(b[0]) < 2:
+        return float("nan")
+    lo, hi = max(a[0][0], b[0][0]), min(a[0][-1], b[0][-1])
+    x = np.linspace(lo, hi, 200)
+    return float(np.sqrt(np.mean((np.interp(x, *a) - np.interp(x, *b)) ** 2)))
+
+
+def order_from(dps, errs):
+    d = np.array(dps, float)
+    e = np.abs(np.array(errs, float))
+    ok = np.isfinite(e) & (e > 0)
+    if ok.sum() < 2:
+        return float("nan")
+    return float(np.polyfit(np.log(d[ok]), np.log(e[ok]), 1)[0])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("cases", nargs="*")
+    ap.add_argument("--base", default="coarse", choices=["coarse", "study"])
+    ap.add_argument("--factors", default="2,1.41421356,1")
+    ap.add_argument("--variants", default=",".join(VARIANTS))
+    ap.add_argument("--out", default="convergence")
+    ap.add_argument("--binary", default=None)
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--set", action="append", default=[], dest="sets")
+    ap.add_argument("--no-run", action="store_true")
+    a = ap.parse_args()
+    names = a.cases or list(cases.CASES)
+    factors = sorted((float(f) for f in a.factors.split(",")), reverse=True)
+    variants = a.variants.split(",")
+    binary = runner.find_binary(a.binary)
+    os.makedirs(a.out, exist_ok=True)
+    table = []
+    for case in names:
+        kind = cases.CASES[case]["kind"]
+        base = cases.dp_for(case, a.base)
+        for v in variants:
+            runs = []
+            for f in factors:
+                dp = base * f
+                tag = "%s/%s/dp_%g" % (case, v, dp)
+                print("[convergence] %s %s dp = %g" % (case, v, dp), flush=True)
+                r = run_and_analyse(binary, case, a.base, a.out, a.threads, VARIANTS[v] + a.sets, dp=dp,
+                                    tag=tag, rerun=not a.no_run)
+                err = cases.primary_error(case, r["rows"])
+                runs.append(dict(dp=dp, wall=r["wall"], particles=r["particles"], status=r["status"],
+                                 err=err, out_dir=r["out_dir"]))
+            xk, yk = SERIES[kind]
+            finest = read_series(runs[-1]["out_dir"], xk, yk)
+            against = "reference"
+            if kind == "cylinder_exit" or not all(np.isfinite(x["err"]) for x in runs[:-1]):
+                against = "finest run (dp %g), RMS of %s" % (runs[-1]["dp"], yk)
+                for x in runs:
+                    x["err"] = series_rms(read_series(x["out_dir"], xk, yk), finest)
+                p = order_from([x["dp"] for x in runs[:-1]], [x["err"] for x in runs[:-1]])
+            else:
+                p = order_from([x["dp"] for x in runs], [x["err"] for x in runs])
+            for x in runs:
+                table.append(dict(case=case, variant=v, against=against, order=p, **x))
+    with open(os.path.join(a.out, "convergence.csv"), "w") as f:
+        f.write("case,variant,dp,particles,wall_seconds,error,against,observed_order,status\n")
+        for t in table:
+            f.write("%s,%s,%g,%s,%.2f,%.6g,\"%s\",%.3g,%s\n" % (t["case"], t["variant"], t["dp"], t["particles"],
+                                                              t["wall"], t["err"], t["against"], t["order"], t["status"]))
+    lines = ["# Run time against error", "",
+             "Each run alone with `--threads %d`; dp = %s dp x (%s). Error: the case's first scored metric "
+             "(validate.py) against its reference, or against the finest run where stated. Observed order: "
+             "slope of log|error| against log dp (against the finest run: over the two coarser runs)."
+             % (a.threads, a.base, ", ".join("%g" % f for f in factors)), "",
+             "| case | variant | dp (m) | particles | wall (s) | error | against | observed order | status |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for t in table:
+        lines.append("| %s | %s | %g | %s | %.1f | %.4g | %s | %.2f | %s |" % (
+            t["case"], t["variant"], t["dp"], t["particles"], t["wall"], t["err"], t["against"], t["order"], t["status"]))
+    with open(os.path.join(a.out, "CONVERGENCE.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    for case in names:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for v in variants:
+            rs = [t for t in table if t["case"] == case and t["variant"] == v]
+            w = [t["wall"] for t in rs]
+            e = [abs(t["err"]) for t in rs]
+            ax.loglog(w, e, "o-", label=v)
+            for t in rs:
+                ax.annotate("%g" % t["dp"], (t["wall"], abs(t["err"])), fontsize=6)
+        ax.set_xlabel("wall time (s, 1 thread)")
+        ax.set_ylabel("|error|")
+        ax.set_title(case + " (" + (rs[0]["against"] if rs else "") + ")", fontsize=8)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.out, "%s_error_vs_time.png" % case), dpi=110)
+        plt.close(fig)
+    print("[convergence] wrote %s" % os.path.join(a.out, "CONVERGENCE.md"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
