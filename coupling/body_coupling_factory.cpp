@@ -198,15 +198,22 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
     p.layers = b.shell.layers > 0 ? b.shell.layers : layers_for_support(o.h, o.dp);
     p.lattice_origin = s.domain.tank.min;
     p.dimension = Dim;
-    // Remove fluid inside the body or within reach of its shell.
-    const Real clearance = fluid_clearance(p);
+    // Remove the fluid the body displaces (body_shell.h: displaced_fluid).
     const Eigen::Quaterniond Rinv = d.orientation.conjugate();
+    std::vector<Real> dist;
+    std::vector<std::size_t> fluid_index;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.kind[i] != ParticleKind::Fluid) continue;
+      const Vec3 q = Rinv * (to_world3<Dim>(ps.position[i]) - d.position) + d.center_of_mass;
+      dist.push_back(d.shape.signed_distance(q));
+      fluid_index.push_back(i);
+    }
+    const std::vector<char> displaced = displaced_fluid(dist, p);
+    std::vector<char> remove(ps.size(), 0);
+    for (std::size_t k = 0; k < fluid_index.size(); ++k) remove[fluid_index[k]] = displaced[k];
     ParticleSet<Dim> kept;
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (ps.kind[i] == ParticleKind::Fluid) {
-        const Vec3 q = Rinv * (to_world3<Dim>(ps.position[i]) - d.position) + d.center_of_mass;
-        if (d.shape.signed_distance(q) < clearance) continue;
-      }
+      if (remove[i]) continue;
       kept.add(ps.position[i], ps.velocity[i], ps.density[i], ps.mass[i], ps.kind[i], ps.body[i],
                ps.boundary_normal[i]);
     }
@@ -267,6 +274,8 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
   cs.body_substeps = s.coupling.body_substeps;
   cs.rho0 = o.rho0;
   cs.gravity = s.gravity;
+  cs.kernel = o.kernel;
+  cs.h = o.h;
   return std::make_unique<RigidBodyCoupling<Dim>>(std::move(engine), names, mooring_names,
                                                   mooring_bodies, std::move(shells), cs);
 }

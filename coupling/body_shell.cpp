@@ -2,13 +2,56 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace floatsph {
 
-Real fluid_clearance(const ShellPlacement& p) {
-  // Lattice layout: the shell takes the nodes below this distance and the
-  // fluid keeps the others, so that no node is both (d = 0 exactly).
-  return p.layout == ShellLayout::Surface ? (0.5 - 1e-6) * p.dp : 1e-6 * p.dp;
+namespace {
+
+// Lattice layout: nodes closer than this to the inside belong to the shell.
+Real lattice_threshold(const ShellPlacement& p) { return 1e-6 * p.dp; }
+
+}  // namespace
+
+std::vector<char> displaced_fluid(const std::vector<Real>& d, const ShellPlacement& p) {
+  const std::size_t n = d.size();
+  std::vector<char> out(n, 0);
+  if (p.layout == ShellLayout::Lattice) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = d[i] < lattice_threshold(p);
+    return out;
+  }
+  Real volume = 0.0;  // in node volumes dp^Dim
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real f = std::clamp(0.5 - d[i] / p.dp, 0.0, 1.0);
+    volume += f;
+    if (f > 0.0) near.push_back(i);
+  }
+  const std::size_t count = std::min(near.size(), static_cast<std::size_t>(std::llround(volume)));
+  // Smallest distance first; equal distances (to 1e-9 dp) in an order that
+  // alternates along the row (bit-reversed rank), not one end of it first.
+  auto level = [&](std::size_t i) { return std::llround(d[i] / (1e-9 * p.dp)); };
+  std::stable_sort(near.begin(), near.end(),
+                   [&](std::size_t a, std::size_t b) { return level(a) < level(b); });
+  for (std::size_t lo = 0; lo < near.size();) {
+    std::size_t hi = lo;
+    while (hi < near.size() && level(near[hi]) == level(near[lo])) ++hi;
+    if (hi - lo > 2 && lo < count && hi > count) {
+      // Only the tie group cut by `count` matters: spread its removals.
+      std::vector<std::size_t> group(near.begin() + lo, near.begin() + hi);
+      std::vector<std::pair<unsigned, std::size_t>> keyed;
+      for (std::size_t r = 0; r < group.size(); ++r) {
+        unsigned x = static_cast<unsigned>(r), rev = 0;
+        for (int bit = 0; bit < 32; ++bit) rev = (rev << 1) | ((x >> bit) & 1u);
+        keyed.push_back({rev, group[r]});
+      }
+      std::sort(keyed.begin(), keyed.end());
+      for (std::size_t r = 0; r < keyed.size(); ++r) near[lo + r] = keyed[r].second;
+    }
+    lo = hi;
+  }
+  for (std::size_t k = 0; k < count; ++k) out[near[k]] = 1;
+  return out;
 }
 
 namespace {
@@ -55,7 +98,7 @@ void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c,
         if (p.dimension == 2) w[1] = 0.0;
         const Vec3 q = Rinv * (w - c) + com;
         const Real d = shape.signed_distance(q);
-        if (d >= fluid_clearance(p) || d <= -p.layers * p.dp) continue;
+        if (d >= lattice_threshold(p) || d <= -p.layers * p.dp) continue;
         if (d > -p.dp) outer.push_back(s.local.size());
         s.local.push_back(q - com);
         s.normal.push_back(shape.closest_surface_point(q).normal);

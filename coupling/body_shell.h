@@ -38,10 +38,20 @@ struct ShellPlacement {
 BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,
                       const Eigen::Quaterniond& R, const ShellPlacement& placement);
 
-// Signed distance below which a fluid node is removed: it lies inside the
-// body or too close to the shell (surface layout: closer than dp/2 to the
-// surface; a node exactly dp/2 away, one spacing from the outer shell layer,
-// stays, whatever the rounding of the distance).
-Real fluid_clearance(const ShellPlacement& placement);
+// Which fluid nodes a body displaces, from their signed distances to its
+// surface (negative inside). The removed nodes stand for the body's volume
+// in the fluid, V = N dp^Dim:
+// - lattice layout: the nodes the shell takes (d below a hair above 0), so
+//   that no node is both shell and fluid;
+// - surface layout: the N nodes of smallest d, N = round(sum_i f(d_i)),
+//   f(d) = clamp(1/2 - d/dp, 0, 1) the share of a node's cell inside a
+//   surface parallel to a cell face (exact for a lattice-aligned box, and
+//   within ~0.5 % of the area of a circle of radius 6-10 dp, where counting
+//   the nodes inside is off by up to 7 % and clearing dp/2 around the
+//   surface by up to 18 %). The fluid then ends about dp/2 from the outer
+//   shell layer, and a still body feels the buoyancy of its own volume.
+// Ties in d (a face on a row of nodes) are broken alternately along the row.
+std::vector<char> displaced_fluid(const std::vector<Real>& signed_distance,
+                                  const ShellPlacement& placement);
 
 }  // namespace floatsph

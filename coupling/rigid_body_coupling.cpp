@@ -3,6 +3,9 @@
 #include <omp.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
+
+#include "sph/neighbor_grid.h"
 
 namespace floatsph {
 
@@ -72,6 +75,74 @@ void RigidBodyCoupling<Dim>::place_shells(Real t, ParticleSet<Dim>& ps) {
   seconds_ += omp_get_wtime() - t0;
 }
 
+namespace {
+
+template <int Dim, class Kernel>
+void sample_surface_pressures(const ParticleSet<Dim>& ps, const BodyShell& sh, const RigidPose& pose,
+                              const Vec3& gravity, const Kernel& kernel, Real radius,
+                              std::vector<Real>& out) {
+  out.assign(sh.ids.size(), 0.0);
+  // Surface points of the outer layer, and the fluid near them.
+  std::vector<int> outer;
+  std::vector<Vec<Dim>> xs;
+  Vec<Dim> lo = Vec<Dim>::Constant(1e300), hi = Vec<Dim>::Constant(-1e300);
+  for (std::size_t k = 0; k < sh.ids.size(); ++k) {
+    if (sh.area[k] == 0.0) continue;
+    const Vec3 r = pose.rotation * sh.local[k];
+    const Vec3 n = pose.rotation * sh.normal[k];
+    const Vec<Dim> x = from_world3<Dim>(pose.center + r + sh.depth[k] * n);
+    outer.push_back(static_cast<int>(k));
+    xs.push_back(x);
+    lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  }
+  if (outer.empty()) return;
+  lo.array() -= radius, hi.array() += radius;
+  std::vector<int> fluid;
+  std::vector<Vec<Dim>> xf;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != ParticleKind::Fluid) continue;
+    const Vec<Dim>& x = ps.position[i];
+    if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any()) continue;
+    fluid.push_back(static_cast<int>(i));
+    xf.push_back(x);
+  }
+  if (fluid.empty()) return;
+  NeighborGrid<Dim> grid(radius);
+  grid.build(xf);
+  const Vec3& w = pose.angular_velocity;
+  for (std::size_t o = 0; o < outer.size(); ++o) {
+    const int k = outer[o];
+    const Vec3 r = pose.rotation * sh.local[k];
+    const Vec<Dim> ga = from_world3<Dim>(
+        gravity - (pose.acceleration + pose.angular_acceleration.cross(r) + w.cross(w.cross(r))));
+    Real sum_w = 0.0, sum_p = 0.0;
+    grid.for_each_near_point(xs[o], xf, [&](int j, const Vec<Dim>& rsf, Real r2) {
+      const int f = fluid[j];
+      const Real W = kernel.W(std::sqrt(r2));
+      sum_w += W;
+      sum_p += (ps.pressure[f] + ps.density[f] * ga.dot(rsf)) * W;
+    });
+    out[k] = sum_w > 0.0 ? sum_p / sum_w : 0.0;
+  }
+}
+
+}  // namespace
+
+template <int Dim>
+std::vector<Real> RigidBodyCoupling<Dim>::surface_pressures(const ParticleSet<Dim>& ps, int b,
+                                                            Real t_eval) const {
+  std::vector<Real> p;
+  const RigidPose pose = pose_at(b, t_eval);
+  const Real radius = 2.0 * settings_.h;
+  if (settings_.kernel == KernelType::CubicSpline)
+    sample_surface_pressures(ps, shells_[b], pose, settings_.gravity, CubicSpline<Dim>(settings_.h),
+                             radius, p);
+  else
+    sample_surface_pressures(ps, shells_[b], pose, settings_.gravity, WendlandC2<Dim>(settings_.h),
+                             radius, p);
+  return p;
+}
+
 template <int Dim>
 std::vector<Wrench> RigidBodyCoupling<Dim>::fluid_wrenches(const ParticleSet<Dim>& ps,
                                                            const Derivatives<Dim>& d,
@@ -82,32 +153,22 @@ std::vector<Wrench> RigidBodyCoupling<Dim>::fluid_wrenches(const ParticleSet<Dim
     const BodyShell& sh = shells_[b];
     const RigidPose pose = pose_at(b, t_eval);
     const Mat3& Rm = pose.rotation;
-    const Vec3& w = pose.angular_velocity;
+    std::vector<Real> p;
+    if (method == WrenchMethod::PressureIntegration) p = surface_pressures(ps, b, t_eval);
     Wrench wr;
     for (std::size_t k = 0; k < sh.ids.size(); ++k) {
-      const int i = ps.index_of_id[sh.ids[k]];
       const Vec3 r = Rm * sh.local[k];
       Vec3 f;
       if (method == WrenchMethod::Pairwise) {
-        f = to_world3<Dim>(d.boundary_force[i]);
+        f = to_world3<Dim>(d.boundary_force[ps.index_of_id[sh.ids[k]]]);
       } else {
-        // Seed paper eq. 3: F = sum_j p_j a_j N_j, the fluid pushing along
-        // -n_outward, with the exact geometric normal N_j.
+        // Seed paper eq. 3: the fluid pushes along -n_outward, N_j the exact
+        // geometric normal, a_j the surface share.
         if (sh.area[k] == 0.0) continue;
-        const Vec3 n = Rm * sh.normal[k];
-        Real p = ps.pressure[i];
-        if (settings_.pressure_at_surface) {
-          // From the particle to its surface point, depth along n, with the
-          // pressure gradient of a fluid moving with the wall:
-          // grad p = rho0 (g - a_w).
-          const Vec3 a_w = pose.acceleration + pose.angular_acceleration.cross(r) +
-                           w.cross(w.cross(r));
-          p += settings_.rho0 * sh.depth[k] * (settings_.gravity - a_w).dot(n);
-        }
-        f = -(p * sh.area[k]) * n;
+        f = -(p[k] * sh.area[k]) * (Rm * sh.normal[k]);
       }
       wr.force += f;
-      wr.moment += r.cross(f);
+      wr.moment += r.cross(f);  // the force at the surface point r + depth n, along n
     }
     out[b] = wr;
   }
@@ -121,9 +182,12 @@ void RigidBodyCoupling<Dim>::after_fluid_step(Real t, Real dt, const ParticleSet
   // Both integrators evaluate their last forces at the half step, and update
   // the fluid velocities with those: the shells stood at t - dt/2.
   const Real t_eval = t - 0.5 * dt;
-  last_pairwise_ = fluid_wrenches(ps, d, WrenchMethod::Pairwise, t_eval);
-  last_pressure_ = fluid_wrenches(ps, d, WrenchMethod::PressureIntegration, t_eval);
-  last_ = settings_.method == WrenchMethod::Pairwise ? last_pairwise_ : last_pressure_;
+  const bool pairwise = settings_.method == WrenchMethod::Pairwise;
+  if (pairwise || settings_.reduce_both)
+    last_pairwise_ = fluid_wrenches(ps, d, WrenchMethod::Pairwise, t_eval);
+  if (!pairwise || settings_.reduce_both)
+    last_pressure_ = fluid_wrenches(ps, d, WrenchMethod::PressureIntegration, t_eval);
+  last_ = pairwise ? last_pairwise_ : last_pressure_;
   for (int b = 0; b < body_count(); ++b) {
     accumulated_[b].force += dt * last_[b].force;
     accumulated_[b].moment += dt * last_[b].moment;

@@ -3,6 +3,15 @@
 // which advances and returns poses; within the interval the shells follow
 // the rigid motion extrapolated from the state at the interval's start.
 //
+// Pressure integration (seed paper eq. 3, F = sum_j p_j a_j N_j) samples
+// the pressure at the surface point x_s of each outer shell particle, from
+// the fluid around it with the hydrostatic correction of Adami et al.
+// (2012): p_s = sum_f (p_f + rho_f (g - a_s) . (x_s - x_f)) W_sf / sum_f W_sf.
+// The shell particle's own pressure would not do: it lies dp/2 inside the
+// surface (a box of height H would feel rho g (H - dp)), and with the
+// dynamic boundary it is set by the continuity equation, not by the fluid
+// pressure there (measured in tests/coupling/test_hydrostatic_force.cpp).
+//
 // Momentum: the wrench of a step is taken from the step's last force
 // evaluation (the half step of both integrators), which is the one that
 // updates the fluid velocities, and the engine receives its time integral
@@ -17,6 +26,7 @@
 #include "bodies/body_engine.h"
 #include "coupling/body_coupling.h"
 #include "coupling/body_shell.h"
+#include "sph/kernels.h"
 
 namespace floatsph {
 
@@ -44,10 +54,11 @@ struct CouplingSettings {
   int body_substeps = 1;   // advance() calls per interval (each subdivided by the engine)
   Real rho0 = 1000.0;      // fluid rest density (surface pressure of pressure integration)
   Vec3 gravity = Vec3::Zero();
-  // Pressure integration: take each outer shell particle's pressure to the
-  // surface point it stands for (p + rho0 (g - a_w) . n depth), rather than
-  // at the particle, dp/2 inside the surface (the seed's form, `false`).
-  bool pressure_at_surface = true;
+  KernelType kernel = KernelType::WendlandC2;  // for the surface pressure
+  Real h = 0.015;
+  // Reduce the wrench by both methods every step (last_wrench(b, method)),
+  // not only by `method`: for cross-checks.
+  bool reduce_both = false;
 };
 
 template <int Dim>
@@ -77,10 +88,14 @@ class RigidBodyCoupling final : public BodyCoupling<Dim> {
   const CouplingSettings& settings() const { return settings_; }
   // Placement of body b at time t (extrapolated within the current interval).
   RigidPose pose_at(int b, Real t) const;
+  void set_reduce_both(bool on) { settings_.reduce_both = on; }
   // The fluid wrench on every body from derivatives evaluated with the
   // shells placed at time t_eval.
   std::vector<Wrench> fluid_wrenches(const ParticleSet<Dim>& ps, const Derivatives<Dim>& d,
                                      WrenchMethod method, Real t_eval) const;
+  // Pressure integration's pressure at the surface point of each outer
+  // shell particle of body b (0 for inner ones), the shells placed at t_eval.
+  std::vector<Real> surface_pressures(const ParticleSet<Dim>& ps, int b, Real t_eval) const;
 
  private:
   std::unique_ptr<BodyEngine> engine_;

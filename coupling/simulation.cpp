@@ -227,22 +227,35 @@ int run_dim(const SceneConfig& scene, RunOptions options) {
   return r.exit_code;
 }
 
+// "" when the estimated first time step is at least time.dt_min; else the
+// message for it (the scene's fault, so exit 2).
+std::string dt_min_problem(const SceneConfig& scene) {
+  const Real dt = estimated_first_dt(scene);
+  if (dt >= scene.time.dt_min) return "";
+  char m[512];
+  std::snprintf(m, sizeof m,
+                "%s: time.dt_min: the estimated time step %.3g s (cfl %g x min(h / c0, sqrt(h / g)) "
+                "with h = %.3g m, c0 = fluid.sound_speed = %.3g m/s) is below time.dt_min = %.3g s",
+                scene.source_file.c_str(), dt, scene.scheme.cfl, smoothing_length(scene),
+                resolve_sound_speed(scene), scene.time.dt_min);
+  return m;
+}
+
 template <int Dim>
 int check_dim(const SceneConfig& scene, const RunOptions& options) {
   Simulation<Dim> sim(scene, options);
   auto& s = sim.solver();
   const Real dt = estimated_first_dt(scene);
+  if (const std::string problem = dt_min_problem(scene); !problem.empty()) {
+    std::fprintf(stderr, "floatsph: %s\n", problem.c_str());
+    return 2;
+  }
   std::printf("%s: %dD scene is valid\n", scene.name.c_str(), Dim);
   std::printf("  particles: %zu fluid, %zu wall, %zu body (%zu in all)\n", sim.count(ParticleKind::Fluid),
               sim.count(ParticleKind::Wall), sim.count(ParticleKind::Body), s.particles().size());
   std::printf("  dp = %g m, h = %g m, sound speed c0 = %g m/s\n", s.options().dp, s.options().h, s.options().c0);
   std::printf("  estimated dt = %.3g s, about %.3g steps to t = %g s\n", dt, scene.time.end / dt, scene.time.end);
   std::printf("  estimated memory: %.1f MiB\n", sim.memory_estimate() / 1048576.0);
-  if (dt < scene.time.dt_min) {
-    std::fprintf(stderr, "%s: time.dt_min: the estimated time step %.3g s is below time.dt_min = %.3g s\n",
-                 scene.source_file.c_str(), dt, scene.time.dt_min);
-    return 2;
-  }
   return 0;
 }
 
@@ -273,9 +286,8 @@ int run_scene(const RunOptions& options_in) {
   }
   try {
     // The estimated first step must not fall below dt_min either.
-    if (estimated_first_dt(scene) < scene.time.dt_min) {
-      std::fprintf(stderr, "floatsph: %s: time.dt_min: the estimated time step %.3g s is below time.dt_min = %.3g s\n",
-                   scene.source_file.c_str(), estimated_first_dt(scene), scene.time.dt_min);
+    if (const std::string problem = dt_min_problem(scene); !problem.empty()) {
+      std::fprintf(stderr, "floatsph: %s\n", problem.c_str());
       return 2;
     }
     return scene.dimension == 2 ? run_dim<2>(scene, options) : run_dim<3>(scene, options);
@@ -295,6 +307,9 @@ int check_scene(const RunOptions& options) {
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "floatsph: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "floatsph: error: %s\n", e.what());
+    return 1;
   }
 }
 

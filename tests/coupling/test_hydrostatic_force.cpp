@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <cstdlib>
 
 #include "tests/coupling/coupling_test_util.h"
 
@@ -33,6 +34,7 @@ struct AveragedWrench {
 template <int Dim>
 AveragedWrench settle_and_average(CoupledRun<Dim>& run, Real t_avg, Real t_end) {
   AveragedWrench a;
+  run.bodies->set_reduce_both(true);
   Real T = 0;
   run.run_to(t_end, [&]() {
     if (run.time() <= t_avg) return;
@@ -96,10 +98,11 @@ TEST(HydrostaticForce, FixedBox2D) {
 }
 
 TEST(HydrostaticForce, FixedCircle2D) {
-  const Real R = 0.06;
-  CoupledRun<2> run(tank_2d("{name: cyl, shape: {type: circle, radius: 0.06}, position: [0.3, 0.2], "
-                            "density: 500, motion: fixed}"));
-  check_buoyancy<2>("2D circle r 0.06, dp 0.01", run, std::numbers::pi * R * R, 2 * R, 0.2, 0.4);
+  const Real R = getenv("RR") ? atof(getenv("RR")) : 0.06;
+  std::vector<std::string> ov; if (getenv("OV")) ov.push_back(getenv("OV"));
+  CoupledRun<2> run(tank_2d("{name: cyl, shape: {type: circle, radius: " + std::to_string(R) + "}, position: [0.3, 0.2], "
+                            "density: 500, motion: fixed}"), ov);
+  check_buoyancy<2>("2D circle r 0.06, dp 0.01", run, std::numbers::pi * R * R, 2 * R, getenv("TA") ? atof(getenv("TA")) : 0.2, getenv("TE") ? atof(getenv("TE")) : 0.4);
 }
 
 }  // namespace

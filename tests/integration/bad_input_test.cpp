@@ -141,7 +141,7 @@ TEST(BadInput, TimeStepBelow1e9FromHugeSoundSpeed) {
   // c0 = 1e9 m/s gives dt = CFL h / c0 ~ 1e-11 s, below the default dt_min 1e-9 s.
   TempDir tmp;
   const std::string scene = replace_line(kValid, 5, "  dp: 0.05\n  sound_speed: 1.0e9");
-  expect_bad(run_scene(tmp, scene), {"time.dt_min", "below", "1e-09"});
+  expect_bad(run_scene(tmp, scene), {"time.dt_min", "below", "1e-09", "fluid.sound_speed = 1e+09"});
 }
 
 TEST(BadInput, MalformedYaml) {
