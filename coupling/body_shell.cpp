@@ -1,8 +1,9 @@
 #include "coupling/body_shell.h"
 
+#include "sph/neighbor_grid.h"
+
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
 namespace floatsph {
 
@@ -27,28 +28,21 @@ std::vector<char> displaced_fluid(const std::vector<Real>& d, const ShellPlaceme
     volume += f;
     if (f > 0.0) near.push_back(i);
   }
-  const std::size_t count = std::min(near.size(), static_cast<std::size_t>(std::llround(volume)));
-  // Smallest distance first; equal distances (to 1e-9 dp) in an order that
-  // alternates along the row (bit-reversed rank), not one end of it first.
+  // Remove the nodes below a distance threshold, the one whose count comes
+  // closest to the volume: nodes at equal distance (to 1e-9 dp; a face on a
+  // row of nodes, a body placed symmetrically on the lattice) go together,
+  // so that the cleared region keeps the symmetry of the body.
   auto level = [&](std::size_t i) { return std::llround(d[i] / (1e-9 * p.dp)); };
-  std::stable_sort(near.begin(), near.end(),
-                   [&](std::size_t a, std::size_t b) { return level(a) < level(b); });
-  for (std::size_t lo = 0; lo < near.size();) {
-    std::size_t hi = lo;
-    while (hi < near.size() && level(near[hi]) == level(near[lo])) ++hi;
-    if (hi - lo > 2 && lo < count && hi > count) {
-      // Only the tie group cut by `count` matters: spread its removals.
-      std::vector<std::size_t> group(near.begin() + lo, near.begin() + hi);
-      std::vector<std::pair<unsigned, std::size_t>> keyed;
-      for (std::size_t r = 0; r < group.size(); ++r) {
-        unsigned x = static_cast<unsigned>(r), rev = 0;
-        for (int bit = 0; bit < 32; ++bit) rev = (rev << 1) | ((x >> bit) & 1u);
-        keyed.push_back({rev, group[r]});
-      }
-      std::sort(keyed.begin(), keyed.end());
-      for (std::size_t r = 0; r < keyed.size(); ++r) near[lo + r] = keyed[r].second;
-    }
-    lo = hi;
+  std::sort(near.begin(), near.end(), [&](std::size_t a, std::size_t b) {
+    return level(a) < level(b) || (level(a) == level(b) && a < b);
+  });
+  std::size_t count = 0;
+  Real best = volume;  // removing nothing
+  for (std::size_t k = 0; k < near.size(); ++k) {
+    const bool group_end = k + 1 == near.size() || level(near[k + 1]) != level(near[k]);
+    if (!group_end) continue;
+    const Real err = std::abs(static_cast<Real>(k + 1) - volume);
+    if (err < best) best = err, count = k + 1;
   }
   for (std::size_t k = 0; k < count; ++k) out[near[k]] = 1;
   return out;
@@ -90,7 +84,7 @@ void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c,
     last[d] = static_cast<long>(std::ceil((hi[d] - p.lattice_origin[d]) / p.dp - 0.5)) + 1;
   }
   if (p.dimension == 2) first[1] = last[1] = 0;
-  std::vector<std::size_t> outer;
+  std::vector<Vec3> shape_points;  // the nodes in shape coordinates
   for (long i = first[0]; i <= last[0]; ++i)
     for (long j = first[1]; j <= last[1]; ++j)
       for (long k = first[2]; k <= last[2]; ++k) {
@@ -99,15 +93,47 @@ void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c,
         const Vec3 q = Rinv * (w - c) + com;
         const Real d = shape.signed_distance(q);
         if (d >= lattice_threshold(p) || d <= -p.layers * p.dp) continue;
-        if (d > -p.dp) outer.push_back(s.local.size());
+        shape_points.push_back(q);
         s.local.push_back(q - com);
         s.normal.push_back(shape.closest_surface_point(q).normal);
         s.area.push_back(0.0);
         s.depth.push_back(std::max(-d, 0.0));
       }
-  // The outer nodes share the surface equally.
-  const Real share = outer.empty() ? 0.0 : shape.surface_measure() / outer.size();
-  for (std::size_t o : outer) s.area[o] = share;
+  if (shape_points.empty()) return;
+  // Each node stands for the part of the surface nearest to it: a fine
+  // sampling of the surface goes to its nearest node, whose area and normal
+  // become the patch's vector area sum a_s n_s (norm and direction). The
+  // vector areas then close (sum to zero) like the surface itself, so a
+  // uniform pressure gives no net force; an equal share per node near the
+  // surface would not, the nodes lying unevenly along a staircase.
+  const int dim = p.dimension;
+  auto flat = [dim](const Vec3& v) { return dim == 2 ? Vec3(v[0], 0.0, v[2]) : v; };
+  std::vector<Vec3> vector_area(shape_points.size(), Vec3::Zero());
+  const Real radius = 2.0 * p.dp;
+  NeighborGrid<3> grid(radius);
+  std::vector<Vec<3>> xs;
+  for (const auto& q : shape_points) xs.push_back(flat(q));
+  grid.build(xs);
+  for (const SurfacePoint& sp : shape.sample_surface(0.25 * p.dp)) {
+    int best = -1;
+    Real best_r2 = 1e300;
+    grid.for_each_near_point(flat(sp.position), xs, [&](int j, const Vec<3>&, Real r2) {
+      if (r2 < best_r2) best_r2 = r2, best = j;
+    });
+    if (best < 0) {  // no node within 2 dp (a thin part): search them all
+      for (std::size_t j = 0; j < xs.size(); ++j) {
+        const Real r2 = (xs[j] - flat(sp.position)).squaredNorm();
+        if (r2 < best_r2) best_r2 = r2, best = static_cast<int>(j);
+      }
+    }
+    vector_area[best] += sp.area * sp.normal;
+  }
+  for (std::size_t j = 0; j < shape_points.size(); ++j) {
+    const Real a = vector_area[j].norm();
+    if (a == 0.0) continue;
+    s.area[j] = a;
+    s.normal[j] = vector_area[j] / a;
+  }
 }
 
 }  // namespace

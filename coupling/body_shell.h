@@ -43,14 +43,16 @@ BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,
 // in the fluid, V = N dp^Dim:
 // - lattice layout: the nodes the shell takes (d below a hair above 0), so
 //   that no node is both shell and fluid;
-// - surface layout: the N nodes of smallest d, N = round(sum_i f(d_i)),
-//   f(d) = clamp(1/2 - d/dp, 0, 1) the share of a node's cell inside a
-//   surface parallel to a cell face (exact for a lattice-aligned box, and
-//   within ~0.5 % of the area of a circle of radius 6-10 dp, where counting
-//   the nodes inside is off by up to 7 % and clearing dp/2 around the
-//   surface by up to 18 %). The fluid then ends about dp/2 from the outer
-//   shell layer, and a still body feels the buoyancy of its own volume.
-// Ties in d (a face on a row of nodes) are broken alternately along the row.
+// - surface layout: the nodes with d below the threshold whose count N
+//   comes closest to sum_i f(d_i), f(d) = clamp(1/2 - d/dp, 0, 1) the share
+//   of a node's cell inside a surface parallel to a cell face: exact for a
+//   lattice-aligned box, and for a circle of radius 6-10 dp within a
+//   fraction of a percent on average, where counting the nodes inside is off
+//   by up to 7 % and clearing dp/2 around the surface by up to 18 %. The
+//   fluid then ends about dp/2 from the outer shell layer, and a still body
+//   feels the buoyancy of its own volume. Nodes at the same distance go
+//   together, which keeps a body placed symmetrically on the lattice
+//   symmetric.
 std::vector<char> displaced_fluid(const std::vector<Real>& signed_distance,
                                   const ShellPlacement& placement);
 

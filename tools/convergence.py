@@ -3,7 +3,7 @@
 preset (coupling interval 10, the study's), the paper preset with coupling
 interval 1, and the modern preset.
 
-  /usr/bin/python3 tools/convergence.py [--base coarse|study] [--factors 2,1.41421,1] [--out convergence]
+  /usr/bin/python3 tools/convergence.py [--base coarse|study] [--factors 2,1.41421,1] [--out validation/convergence]
                                         [--variants paper,paper_interval1,modern] [CASE ...]
 
 dp = base dp x factor. Writes OUT/CONVERGENCE.md, OUT/convergence.csv and
@@ -91,7 +91,7 @@ def main():
     ap.add_argument("--base", default="coarse", choices=["coarse", "study"])
     ap.add_argument("--factors", default="2,1.41421356,1")
     ap.add_argument("--variants", default=",".join(VARIANTS))
-    ap.add_argument("--out", default="convergence")
+    ap.add_argument("--out", default="validation/convergence")
     ap.add_argument("--binary", default=None)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--set", action="append", default=[], dest="sets")

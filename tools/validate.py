@@ -17,7 +17,12 @@ from floatsph_validation import cases, runner  # noqa: E402
 
 
 def fmt(v):
-    return cases._fmt(v)
+    return cell(cases._fmt(v))
+
+
+def cell(text):
+    """Markdown table cell: a literal | would split the cell."""
+    return str(text).replace("|", "\\|")
 
 
 def run_and_analyse(binary, case, level, out_root, threads, extra_sets=(), dp=None, tag=None, rerun=True):
@@ -61,8 +66,8 @@ def write_report(path, level, results, binary):
             head = ("%s | %g | %s | %.1f | %s" % (r["case"], r["dp"], r["particles"], r["wall"], r["status"])
                     if i == 0 else " | | | | ")
             met = {True: "yes", False: "**no**", None: "—"}[m["met"]]
-            lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (head, m["metric"], fmt(m["reference"]),
-                                                                  fmt(m["ours"]), fmt(m["error"]), m["target"], met))
+            lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (head, cell(m["metric"]), fmt(m["reference"]),
+                                                                  fmt(m["ours"]), fmt(m["error"]), cell(m["target"]), met))
     lines += ["", "## Notes per metric", ""]
     for r in results:
         for m in r["rows"]:

@@ -100,7 +100,7 @@ TEST(HydrostaticForce, FixedBox2D) {
 TEST(HydrostaticForce, FixedCircle2D) {
   const Real R = getenv("RR") ? atof(getenv("RR")) : 0.06;
   std::vector<std::string> ov; if (getenv("OV")) ov.push_back(getenv("OV"));
-  CoupledRun<2> run(tank_2d("{name: cyl, shape: {type: circle, radius: " + std::to_string(R) + "}, position: [0.3, 0.2], "
+  CoupledRun<2> run(tank_2d("{name: cyl, shape: {type: circle, radius: " + std::to_string(R) + "}, position: [" + (getenv("PX")?getenv("PX"):"0.3") + ", " + (getenv("PZ")?getenv("PZ"):"0.2") + "], "
                             "density: 500, motion: fixed}"), ov);
   check_buoyancy<2>("2D circle r 0.06, dp 0.01", run, std::numbers::pi * R * R, 2 * R, getenv("TA") ? atof(getenv("TA")) : 0.2, getenv("TE") ? atof(getenv("TE")) : 0.4);
 }
