@@ -22,7 +22,11 @@ SchemeConfig scheme_preset(Preset preset, int dimension) {
     s.tensile_correction = {false, 0.2};
   } else {
     s.kernel = KernelKind::CubicSpline;
-    s.h_over_dp = 0.92 * std::sqrt(static_cast<Real>(dimension));
+    // The seed's coefh 0.92 (h = 1.30 dp) in 2D. In 3D coefh 0.92 gives
+    // h = 1.59 dp, where the cubic spline's pairing instability sets still
+    // water moving (measured: kinetic energy x100 in 1.2 s); h = 1.3 dp
+    // (coefh 0.75) stays at rest.
+    s.h_over_dp = dimension == 2 ? 0.92 * std::sqrt(2.0) : 1.3;
     s.viscosity.model = ViscosityModel::Artificial;
     s.viscosity.alpha = 0.1;
     s.density_diffusion = {DensityDiffusionModel::None, 0.1};

@@ -52,17 +52,30 @@ namespace {
 
 void surface_shell(const Shape& shape, const Vec3& com, const ShellPlacement& p, BodyShell& s) {
   const std::vector<SurfacePoint> outer = shape.sample_surface(p.dp);
+  std::vector<Vec3> points, normals;
   for (int l = 0; l < p.layers; ++l) {
     const Real depth = (l + 0.5) * p.dp;
     for (const auto& sp : outer) {
       const Vec3 q = sp.position - depth * sp.normal;
       // Skip points that crossed into the other side of a thin part.
       if (std::abs(shape.signed_distance(q) + depth) > 0.5 * p.dp) continue;
-      s.local.push_back(q - com);
-      s.normal.push_back(sp.normal);
-      s.area.push_back(l == 0 ? sp.area : 0.0);
-      s.depth.push_back(depth);
+      points.push_back(q);
+      normals.push_back(sp.normal);
     }
+  }
+  // Two faces meeting at an edge put points at one place (the layers of a
+  // box's faces cross there): keep the first of any points closer than dp/4.
+  const Real merge = 0.25 * p.dp;
+  NeighborGrid<3> grid(merge);
+  grid.build(points);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    bool duplicate = false;
+    grid.for_each_near_point(points[i], points, [&](int j, const Vec<3>&, Real) {
+      if (static_cast<std::size_t>(j) < i) duplicate = true;
+    });
+    if (duplicate) continue;
+    s.local.push_back(points[i] - com);
+    s.normal.push_back(normals[i]);
   }
 }
 
@@ -84,7 +97,6 @@ void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c,
     last[d] = static_cast<long>(std::ceil((hi[d] - p.lattice_origin[d]) / p.dp - 0.5)) + 1;
   }
   if (p.dimension == 2) first[1] = last[1] = 0;
-  std::vector<Vec3> shape_points;  // the nodes in shape coordinates
   for (long i = first[0]; i <= last[0]; ++i)
     for (long j = first[1]; j <= last[1]; ++j)
       for (long k = first[2]; k <= last[2]; ++k) {
@@ -93,47 +105,9 @@ void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c,
         const Vec3 q = Rinv * (w - c) + com;
         const Real d = shape.signed_distance(q);
         if (d >= lattice_threshold(p) || d <= -p.layers * p.dp) continue;
-        shape_points.push_back(q);
         s.local.push_back(q - com);
         s.normal.push_back(shape.closest_surface_point(q).normal);
-        s.area.push_back(0.0);
-        s.depth.push_back(std::max(-d, 0.0));
       }
-  if (shape_points.empty()) return;
-  // Each node stands for the part of the surface nearest to it: a fine
-  // sampling of the surface goes to its nearest node, whose area and normal
-  // become the patch's vector area sum a_s n_s (norm and direction). The
-  // vector areas then close (sum to zero) like the surface itself, so a
-  // uniform pressure gives no net force; an equal share per node near the
-  // surface would not, the nodes lying unevenly along a staircase.
-  const int dim = p.dimension;
-  auto flat = [dim](const Vec3& v) { return dim == 2 ? Vec3(v[0], 0.0, v[2]) : v; };
-  std::vector<Vec3> vector_area(shape_points.size(), Vec3::Zero());
-  const Real radius = 2.0 * p.dp;
-  NeighborGrid<3> grid(radius);
-  std::vector<Vec<3>> xs;
-  for (const auto& q : shape_points) xs.push_back(flat(q));
-  grid.build(xs);
-  for (const SurfacePoint& sp : shape.sample_surface(0.25 * p.dp)) {
-    int best = -1;
-    Real best_r2 = 1e300;
-    grid.for_each_near_point(flat(sp.position), xs, [&](int j, const Vec<3>&, Real r2) {
-      if (r2 < best_r2) best_r2 = r2, best = j;
-    });
-    if (best < 0) {  // no node within 2 dp (a thin part): search them all
-      for (std::size_t j = 0; j < xs.size(); ++j) {
-        const Real r2 = (xs[j] - flat(sp.position)).squaredNorm();
-        if (r2 < best_r2) best_r2 = r2, best = static_cast<int>(j);
-      }
-    }
-    vector_area[best] += sp.area * sp.normal;
-  }
-  for (std::size_t j = 0; j < shape_points.size(); ++j) {
-    const Real a = vector_area[j].norm();
-    if (a == 0.0) continue;
-    s.area[j] = a;
-    s.normal[j] = vector_area[j] / a;
-  }
 }
 
 }  // namespace
@@ -145,6 +119,20 @@ BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,
     surface_shell(shape, com, p, s);
   else
     lattice_shell(shape, com, c, R, p, s);
+  // Surface elements. A closed surface has sum a n = 0; the sampling of a
+  // curved surface (a sphere's) closes only to ~1e-4 of its area, which a
+  // uniform pressure would turn into a net force: the residual is shared
+  // out in proportion to the areas (a relative change of that order).
+  const std::vector<SurfacePoint> samples = shape.sample_surface(p.dp);
+  Vec3 residual = Vec3::Zero();
+  Real total = 0.0;
+  for (const SurfacePoint& sp : samples) residual += sp.area * sp.normal, total += sp.area;
+  for (const SurfacePoint& sp : samples) {
+    const Vec3 an = sp.area * sp.normal - (sp.area / total) * residual;
+    s.surface_point.push_back(sp.position - com);
+    s.surface_area.push_back(an.norm());
+    s.surface_normal.push_back(an.normalized());
+  }
   return s;
 }
 

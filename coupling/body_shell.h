@@ -1,6 +1,7 @@
 // A body's shell of boundary particles, stored in body coordinates (relative
-// to the centre of mass, body axes) with the exact geometric normal and the
-// surface length (2D) or area (3D) that each outer particle stands for.
+// to the centre of mass, body axes) with the exact geometric normal, and the
+// surface elements of pressure integration: points on the exact surface with
+// their outward normal and the length (2D) or area (3D) each stands for.
 // World placement: x = c + R x0, v = v_c + w x (x - c).
 #pragma once
 
@@ -14,11 +15,16 @@ namespace floatsph {
 enum class ShellLayout { Lattice, Surface };
 
 struct BodyShell {
+  // Particles.
   std::vector<Vec3> local;   // x0: body coordinates relative to the centre of mass
-  std::vector<Vec3> normal;  // outward unit normal, body axes
-  std::vector<Real> area;    // surface share (outer layer; 0 for inner layers)
-  std::vector<Real> depth;   // distance below the surface along the normal (>= 0)
+  std::vector<Vec3> normal;  // outward unit normal at the nearest surface point, body axes
   std::vector<int> ids;      // particle ids in the ParticleSet
+  // Surface elements (Shape::sample_surface at spacing dp): where pressure
+  // integration samples the fluid pressure and applies p a n. Their vector
+  // areas sum to zero like the closed surface's.
+  std::vector<Vec3> surface_point;   // body coordinates relative to the centre of mass
+  std::vector<Vec3> surface_normal;  // outward unit normal, body axes
+  std::vector<Real> surface_area;    // length per metre (2D) or area (3D)
 };
 
 struct ShellPlacement {
@@ -33,8 +39,10 @@ struct ShellPlacement {
 // Builds the shell of `shape` whose centre of mass (shape coordinates) is
 // `com`, placed at world pose (c, R). Surface layout: layers at depths
 // (l + 1/2) dp inside the surface along the normal, outer points evenly
-// spaced; lattice layout: the fluid-lattice nodes within `layers` dp inside
-// the surface (the seed study's choice), normals from the closest surface point.
+// spaced (points that two faces put at one place, along edges and corners,
+// are kept once); lattice layout: the fluid-lattice nodes within `layers` dp
+// inside the surface (the seed study's choice), normals from the closest
+// surface point.
 BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,
                       const Eigen::Quaterniond& R, const ShellPlacement& placement);
 

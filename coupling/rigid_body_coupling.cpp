@@ -81,21 +81,16 @@ template <int Dim, class Kernel>
 void sample_surface_pressures(const ParticleSet<Dim>& ps, const BodyShell& sh, const RigidPose& pose,
                               const Vec3& gravity, const Kernel& kernel, Real radius,
                               std::vector<Real>& out) {
-  out.assign(sh.ids.size(), 0.0);
-  // Surface points of the outer layer, and the fluid near them.
-  std::vector<int> outer;
-  std::vector<Vec<Dim>> xs;
+  const std::size_t n = sh.surface_point.size();
+  out.assign(n, 0.0);
+  if (n == 0) return;
+  // Surface points in the world, and the fluid near them.
+  std::vector<Vec<Dim>> xs(n);
   Vec<Dim> lo = Vec<Dim>::Constant(1e300), hi = Vec<Dim>::Constant(-1e300);
-  for (std::size_t k = 0; k < sh.ids.size(); ++k) {
-    if (sh.area[k] == 0.0) continue;
-    const Vec3 r = pose.rotation * sh.local[k];
-    const Vec3 n = pose.rotation * sh.normal[k];
-    const Vec<Dim> x = from_world3<Dim>(pose.center + r + sh.depth[k] * n);
-    outer.push_back(static_cast<int>(k));
-    xs.push_back(x);
-    lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  for (std::size_t k = 0; k < n; ++k) {
+    xs[k] = from_world3<Dim>(pose.center + pose.rotation * sh.surface_point[k]);
+    lo = lo.cwiseMin(xs[k]), hi = hi.cwiseMax(xs[k]);
   }
-  if (outer.empty()) return;
   lo.array() -= radius, hi.array() += radius;
   std::vector<int> fluid;
   std::vector<Vec<Dim>> xf;
@@ -110,13 +105,12 @@ void sample_surface_pressures(const ParticleSet<Dim>& ps, const BodyShell& sh, c
   NeighborGrid<Dim> grid(radius);
   grid.build(xf);
   const Vec3& w = pose.angular_velocity;
-  for (std::size_t o = 0; o < outer.size(); ++o) {
-    const int k = outer[o];
-    const Vec3 r = pose.rotation * sh.local[k];
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 r = pose.rotation * sh.surface_point[k];
     const Vec<Dim> ga = from_world3<Dim>(
         gravity - (pose.acceleration + pose.angular_acceleration.cross(r) + w.cross(w.cross(r))));
     Real sum_w = 0.0, sum_p = 0.0;
-    grid.for_each_near_point(xs[o], xf, [&](int j, const Vec<Dim>& rsf, Real r2) {
+    grid.for_each_near_point(xs[k], xf, [&](int j, const Vec<Dim>& rsf, Real r2) {
       const int f = fluid[j];
       const Real W = kernel.W(std::sqrt(r2));
       sum_w += W;
@@ -153,22 +147,23 @@ std::vector<Wrench> RigidBodyCoupling<Dim>::fluid_wrenches(const ParticleSet<Dim
     const BodyShell& sh = shells_[b];
     const RigidPose pose = pose_at(b, t_eval);
     const Mat3& Rm = pose.rotation;
-    std::vector<Real> p;
-    if (method == WrenchMethod::PressureIntegration) p = surface_pressures(ps, b, t_eval);
     Wrench wr;
-    for (std::size_t k = 0; k < sh.ids.size(); ++k) {
-      const Vec3 r = Rm * sh.local[k];
-      Vec3 f;
-      if (method == WrenchMethod::Pairwise) {
-        f = to_world3<Dim>(d.boundary_force[ps.index_of_id[sh.ids[k]]]);
-      } else {
-        // Seed paper eq. 3: the fluid pushes along -n_outward, N_j the exact
-        // geometric normal, a_j the surface share.
-        if (sh.area[k] == 0.0) continue;
-        f = -(p[k] * sh.area[k]) * (Rm * sh.normal[k]);
+    if (method == WrenchMethod::Pairwise) {
+      // On the shell particles, where the pair forces act.
+      for (std::size_t k = 0; k < sh.ids.size(); ++k) {
+        const Vec3 f = to_world3<Dim>(d.boundary_force[ps.index_of_id[sh.ids[k]]]);
+        wr.force += f;
+        wr.moment += (Rm * sh.local[k]).cross(f);
       }
-      wr.force += f;
-      wr.moment += r.cross(f);  // the force at the surface point r + depth n, along n
+    } else {
+      // Seed paper eq. 3: the fluid pushes along -n_outward, N_j the exact
+      // geometric normal, a_j the element's share, at the surface point.
+      const std::vector<Real> p = surface_pressures(ps, b, t_eval);
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        const Vec3 f = -(p[k] * sh.surface_area[k]) * (Rm * sh.surface_normal[k]);
+        wr.force += f;
+        wr.moment += (Rm * sh.surface_point[k]).cross(f);
+      }
     }
     out[b] = wr;
   }

@@ -4,10 +4,10 @@
 // the rigid motion extrapolated from the state at the interval's start.
 //
 // Pressure integration (seed paper eq. 3, F = sum_j p_j a_j N_j) samples
-// the pressure at the surface point x_s of each outer shell particle, from
+// the pressure at the surface point x_s of each surface element, from
 // the fluid around it with the hydrostatic correction of Adami et al.
 // (2012): p_s = sum_f (p_f + rho_f (g - a_s) . (x_s - x_f)) W_sf / sum_f W_sf.
-// The shell particle's own pressure would not do: it lies dp/2 inside the
+// A shell particle's own pressure would not do: the outer layer is dp/2 inside the
 // surface (a box of height H would feel rho g (H - dp)), and with the
 // dynamic boundary it is set by the continuity equation, not by the fluid
 // pressure there (measured in tests/coupling/test_hydrostatic_force.cpp).
@@ -93,8 +93,8 @@ class RigidBodyCoupling final : public BodyCoupling<Dim> {
   // shells placed at time t_eval.
   std::vector<Wrench> fluid_wrenches(const ParticleSet<Dim>& ps, const Derivatives<Dim>& d,
                                      WrenchMethod method, Real t_eval) const;
-  // Pressure integration's pressure at the surface point of each outer
-  // shell particle of body b (0 for inner ones), the shells placed at t_eval.
+  // Pressure integration's pressure at each surface element of body b
+  // (BodyShell::surface_point), the body placed as at t_eval.
   std::vector<Real> surface_pressures(const ParticleSet<Dim>& ps, int b, Real t_eval) const;
 
  private:

@@ -1,6 +1,9 @@
 // Shepard density filter (zeroth-order kernel correction), applied every N
 // steps in the paper preset: rho_a = sum_b m_b W_ab / sum_b (m_b/rho_b) W_ab
-// over fluid neighbours and a itself (Panizzo 2004, as in SPHysics).
+// over a itself and every neighbour, fluid and boundary (Panizzo 2004, as in
+// SPHysics). Summing over fluid only would make the sum one-sided at a wall
+// and lower the near-wall density at every pass (still water then loses ~6 %
+// of its bottom pressure in 2 s).
 #pragma once
 
 #include <vector>
@@ -21,7 +24,6 @@ void apply_shepard_filter(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
     if (ps.kind[a] != ParticleKind::Fluid) continue;
     Real num = ps.mass[a] * w0, den = ps.mass[a] / ps.density[a] * w0;
     grid.for_each_neighbor(a, ps.position, [&](int b, const Vec<Dim>&, Real r2) {
-      if (ps.kind[b] != ParticleKind::Fluid) return;
       const Real W = kernel.W(std::sqrt(r2));
       num += ps.mass[b] * W;
       den += ps.mass[b] / ps.density[b] * W;

@@ -62,7 +62,7 @@ TEST(Presets, PaperDefaults2d) {
 }
 
 TEST(Presets, PaperCoefhIn3d) {
-  EXPECT_DOUBLE_EQ(scheme_preset(Preset::Paper, 3).h_over_dp, 0.92 * std::sqrt(3.0));
+  EXPECT_DOUBLE_EQ(scheme_preset(Preset::Paper, 3).h_over_dp, 1.3);
 }
 
 TEST(Presets, ExplicitKeysOverridePreset) {

@@ -44,7 +44,8 @@ BadRun run_scene(const TempDir& tmp, const std::string& scene,
                  std::vector<std::string> extra = {}) {
   const fs::path file = tmp / "scene.yaml";
   write_text(file, scene);
-  std::vector<std::string> args{"run", file.string(), "--out", (tmp / "out").string(), "--quiet"};
+  std::vector<std::string> args{"run",     file.string(), "--out", (tmp / "out").string(),
+                                "--quiet", "--threads",   "1"};
   args.insert(args.end(), extra.begin(), extra.end());
   BadRun b;
   b.result = run_floatsph(args, tmp.path());
@@ -78,8 +79,7 @@ TEST(BadInput, NoFluidBlocks) {
 TEST(BadInput, BlockWithNoLatticeNode) {
   // A block thinner than the spacing holds no particle: no fluid at all.
   TempDir tmp;
-  const std::string scene =
-      replace_line(kValid, 7, "    - box: {min: [0, 0], max: [0.02, 0.02]}");
+  const std::string scene = replace_line(kValid, 7, "    - box: {min: [0, 0], max: [0.02, 0.02]}");
   expect_bad(run_scene(tmp, scene), {"scene.yaml", "fluid.blocks", "no fluid particles"});
 }
 
@@ -207,14 +207,15 @@ TEST(BadInput, NonEmptyOutputFolderNeedsForce) {
   // An empty folder is fine without --force.
   const fs::path empty = tmp / "empty";
   fs::create_directories(empty);
-  const CommandResult e =
-      run_floatsph({"run", file.string(), "--out", empty.string(), "--quiet"}, tmp.path());
+  const CommandResult e = run_floatsph(
+      {"run", file.string(), "--out", empty.string(), "--quiet", "--threads", "1"}, tmp.path());
   EXPECT_EQ(e.exit_code, 0) << e.err;
   EXPECT_TRUE(fs::exists(empty / "summary.json"));
 
   // --force replaces the folder's content by the run's.
-  const CommandResult f =
-      run_floatsph({"run", file.string(), "--out", out.string(), "--force", "--quiet"}, tmp.path());
+  const CommandResult f = run_floatsph(
+      {"run", file.string(), "--out", out.string(), "--force", "--quiet", "--threads", "1"},
+      tmp.path());
   EXPECT_EQ(f.exit_code, 0) << f.err;
   EXPECT_FALSE(fs::exists(out / "precious.txt"));
   EXPECT_TRUE(fs::exists(out / "summary.json"));
@@ -248,7 +249,8 @@ TEST(BadInput, CheckReportsTheSameErrors) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("scene.yaml:5: fluid.dp: must be > 0"), std::string::npos) << r.err;
   write_text(file, kValid);
-  const CommandResult dt = run_floatsph({"check", file.string(), "--set", "time.dt_min=1"}, tmp.path());
+  const CommandResult dt =
+      run_floatsph({"check", file.string(), "--set", "time.dt_min=1"}, tmp.path());
   EXPECT_EQ(dt.exit_code, 2);
   EXPECT_NE(dt.err.find("time.dt_min"), std::string::npos) << dt.err;
 }

@@ -19,9 +19,15 @@ namespace floatsph::integration {
 
 namespace fs = std::filesystem;
 
-inline fs::path source_dir() { return fs::path(FLOATSPH_SOURCE_DIR); }
-inline fs::path shared_dir() { return fs::path(FLOATSPH_SHARED_DIR); }
-inline fs::path scene_file(const std::string& name) { return source_dir() / "configs" / name; }
+inline fs::path source_dir() {
+  return fs::path(FLOATSPH_SOURCE_DIR);
+}
+inline fs::path shared_dir() {
+  return fs::path(FLOATSPH_SHARED_DIR);
+}
+inline fs::path scene_file(const std::string& name) {
+  return source_dir() / "configs" / name;
+}
 
 // A fresh, empty folder for one test, removed when it goes out of scope.
 class TempDir {
@@ -29,8 +35,8 @@ class TempDir {
   TempDir() {
     static std::atomic<int> counter{0};
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = "floatsph_integ_" + std::to_string(::getpid()) + "_" +
-                       std::to_string(counter++);
+    std::string name =
+        "floatsph_integ_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
     if (info) name += std::string("_") + info->test_suite_name() + "_" + info->name();
     for (char& c : name)
       if (c == '/') c = '_';
@@ -63,14 +69,16 @@ inline void write_text(const fs::path& p, const std::string& text) {
 
 // Single-quoted for /bin/sh.
 inline std::string shell_quote(const std::string& s) {
-  std::string q = "'";
+  std::string q(1, '\'');
   for (char c : s) {
-    if (c == '\'')
-      q += "'\\''";
-    else
-      q += c;
+    if (c == '\'') {
+      q.append("'\\''");
+    } else {
+      q.push_back(c);
+    }
   }
-  return q + "'";
+  q.push_back('\'');
+  return q;
 }
 
 struct CommandResult {
@@ -79,13 +87,18 @@ struct CommandResult {
 };
 
 // Runs `floatsph ARGS...` with stdout and stderr captured into `capture_dir`
-// (which must exist and not be the output folder under test).
-inline CommandResult run_floatsph(const std::vector<std::string>& args, const fs::path& capture_dir) {
-  std::string cmd = shell_quote(FLOATSPH_BINARY);
-  for (const auto& a : args) cmd += " " + shell_quote(a);
+// (which must exist and not be the output folder under test); `env` is
+// prepended as environment assignments ("NAME=value ...").
+inline CommandResult run_floatsph(const std::vector<std::string>& args, const fs::path& capture_dir,
+                                  const std::string& env = "") {
+  std::string cmd;
+  if (!env.empty()) cmd.append("env ").append(env).push_back(' ');
+  cmd.append(shell_quote(FLOATSPH_BINARY));
+  for (const auto& a : args) cmd.append(1, ' ').append(shell_quote(a));
   const fs::path out = capture_dir / "captured_stdout.txt";
   const fs::path err = capture_dir / "captured_stderr.txt";
-  cmd += " > " + shell_quote(out.string()) + " 2> " + shell_quote(err.string());
+  cmd.append(" > ").append(shell_quote(out.string()));
+  cmd.append(" 2> ").append(shell_quote(err.string()));
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -18,7 +18,7 @@ TEST(OutputContract, DamBreak2dShortRun) {
   TempDir tmp;
   const fs::path out = tmp / "out";
   const CommandResult r = run_floatsph({"run", scene_file("dam_break_2d.yaml").string(), "--out",
-                                        out.string(), "--set", "time.end=0.05"},
+                                        out.string(), "--threads", "1", "--set", "time.end=0.05"},
                                        tmp.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The one-screen summary on stdout and the start line on stderr.
@@ -42,7 +42,7 @@ TEST(OutputContract, DamBreak2dShortRun) {
   EXPECT_NEAR(s["sim_time"].number, 0.05, 1e-9);
   EXPECT_GT(s["wall_seconds"].number, 0);
   EXPECT_GT(s["particle_steps_per_second"].number, 0);
-  EXPECT_GE(s["threads"].number, 1);
+  EXPECT_EQ(s["threads"].number, 1);
   EXPECT_DOUBLE_EQ(s["dp"].number, 0.02);
   // The fully resolved scene: the --set value and filled-in defaults.
   const Json& scene = s["scene"];
@@ -54,7 +54,8 @@ TEST(OutputContract, DamBreak2dShortRun) {
 
   // probes.csv
   const std::string probes_text = read_text(out / "probes.csv");
-  EXPECT_EQ(probes_text.substr(0, probes_text.find('\n')), "t,front,p_wall,h_mid,kinetic_energy,mass");
+  EXPECT_EQ(probes_text.substr(0, probes_text.find('\n')),
+            "t,front,p_wall,h_mid,kinetic_energy,mass");
   const Csv p = read_csv(out / "probes.csv");
   EXPECT_TRUE(p.parsed_all);
   // probe_interval 0.001 to t = 0.05: the t = 0 row and 50 more.
@@ -75,8 +76,8 @@ TEST(OutputContract, DamBreak2dShortRun) {
   const std::string pvd = read_text(out / "particles.pvd");
   std::regex file_re("file=\"([^\"]+)\"");
   std::set<std::string> listed;
-  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), file_re); it != std::sregex_iterator();
-       ++it) {
+  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), file_re);
+       it != std::sregex_iterator(); ++it) {
     const std::string f = (*it)[1];
     EXPECT_TRUE(f.rfind("particles/", 0) == 0) << f;
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f << " is listed but missing";

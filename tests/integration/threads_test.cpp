@@ -2,6 +2,8 @@
 // per-particle gathers (each particle sums its own neighbours in a fixed
 // order) and the only OpenMP reductions are maxima, which do not depend on
 // the order, so the results must be bit-identical, not merely close.
+// (OMP_WAIT_POLICY=passive only keeps the 2-thread run from spinning for a
+// descheduled partner on a shared machine; it does not change the results.)
 #include <gtest/gtest.h>
 
 #include <string>
@@ -17,11 +19,10 @@ TEST(Threads, OneAndTwoThreadsAreBitIdentical) {
   const std::string scene = scene_file("dam_break_2d.yaml").string();
   auto run = [&](const char* threads) {
     const fs::path out = tmp / (std::string("out_") + threads);
-    const CommandResult r =
-        run_floatsph({"run", scene, "--out", out.string(), "--threads", threads, "--quiet", "--set",
-                      "time.end=0.05", "--set", "time.output_interval=0.05", "--set",
-                      "fluid.dp=0.04"},
-                     tmp.path());
+    const CommandResult r = run_floatsph(
+        {"run", scene, "--out", out.string(), "--threads", threads, "--quiet", "--set",
+         "time.end=0.05", "--set", "time.output_interval=0.05", "--set", "fluid.dp=0.04"},
+        tmp.path(), "OMP_WAIT_POLICY=passive");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return out;
   };
