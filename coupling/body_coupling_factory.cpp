@@ -183,6 +183,7 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
   std::vector<std::string> names;
   std::vector<BodyShell> shells;
   std::vector<BodyDescription> descs;
+  std::vector<char> remove(ps.size(), 0);  // fluid displaced by a body
   for (const auto& b : s.bodies) {
     BodyDescription d;
     try {
@@ -198,19 +199,40 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
     p.layers = b.shell.layers > 0 ? b.shell.layers : layers_for_support(o.h, o.dp);
     p.lattice_origin = s.domain.tank.min;
     p.dimension = Dim;
-    // Remove the fluid the body displaces (body_shell.h: displaced_fluid).
+    // Mark the fluid the body displaces (body_shell.h: displaced_fluid);
+    // only nodes in the body's world bounding box (+ dp) can be.
     const Eigen::Quaterniond Rinv = d.orientation.conjugate();
+    const BoundingBox bb = d.shape.bounding_box();
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner((k & 1) ? bb.max[0] : bb.min[0], (k & 2) ? bb.max[1] : bb.min[1],
+                        (k & 4) ? bb.max[2] : bb.min[2]);
+      const Vec3 w = d.position + d.orientation * (corner - d.center_of_mass);
+      lo = lo.cwiseMin(w), hi = hi.cwiseMax(w);
+    }
+    lo.array() -= o.dp, hi.array() += o.dp;
     std::vector<Real> dist;
     std::vector<std::size_t> fluid_index;
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (ps.kind[i] != ParticleKind::Fluid) continue;
-      const Vec3 q = Rinv * (to_world3<Dim>(ps.position[i]) - d.position) + d.center_of_mass;
-      dist.push_back(d.shape.signed_distance(q));
+      if (ps.kind[i] != ParticleKind::Fluid || remove[i]) continue;
+      const Vec3 x = to_world3<Dim>(ps.position[i]);
+      bool outside = false;
+      for (int a = 0; a < 3; ++a)
+        if ((Dim == 3 || a != 1) && (x[a] < lo[a] || x[a] > hi[a])) outside = true;
+      if (outside) continue;
+      dist.push_back(d.shape.signed_distance(Rinv * (x - d.position) + d.center_of_mass));
       fluid_index.push_back(i);
     }
     const std::vector<char> displaced = displaced_fluid(dist, p);
-    std::vector<char> remove(ps.size(), 0);
-    for (std::size_t k = 0; k < fluid_index.size(); ++k) remove[fluid_index[k]] = displaced[k];
+    for (std::size_t k = 0; k < fluid_index.size(); ++k)
+      if (displaced[k]) remove[fluid_index[k]] = 1;
+    shells.push_back(build_shell(d.shape, d.center_of_mass, d.position, d.orientation, p));
+    if (shells.back().local.empty())
+      throw ConfigError(s.source_file, 0, "bodies." + b.name + ".shape",
+                        "the body is too small for dp: its shell holds no particle");
+    descs.push_back(d);
+  }
+  {
     ParticleSet<Dim> kept;
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (remove[i]) continue;
@@ -218,11 +240,6 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
                ps.boundary_normal[i]);
     }
     ps = std::move(kept);
-    shells.push_back(build_shell(d.shape, d.center_of_mass, d.position, d.orientation, p));
-    if (shells.back().local.empty())
-      throw ConfigError(s.source_file, 0, "bodies." + b.name + ".shape",
-                        "the body is too small for dp: its shell holds no particle");
-    descs.push_back(d);
   }
   // Shell particles go after all fluid and walls; their ids are stable.
   const Real m = o.rho0 * std::pow(o.dp, Dim);

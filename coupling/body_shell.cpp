@@ -1,9 +1,9 @@
 #include "coupling/body_shell.h"
 
-#include "sph/neighbor_grid.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "sph/neighbor_grid.h"
 
 namespace floatsph {
 
