@@ -64,8 +64,12 @@ void surface_shell(const Shape& shape, const Vec3& com, const ShellPlacement& p,
     }
   }
   // Two faces meeting at an edge put points at one place (the layers of a
-  // box's faces cross there): keep the first of any points closer than dp/4.
-  const Real merge = 0.25 * p.dp;
+  // box's faces cross there), and inner layers crowd near corners and on
+  // small curved bodies (the same number of points on a smaller offset
+  // surface): keep the first (outer layers first) of any points closer than
+  // dp/2, so that each particle's mass rho0 dp^Dim stands for about its
+  // share of the shell's volume.
+  const Real merge = 0.5 * p.dp;
   NeighborGrid<3> grid(merge);
   grid.build(points);
   for (std::size_t i = 0; i < points.size(); ++i) {

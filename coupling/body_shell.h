@@ -39,8 +39,8 @@ struct ShellPlacement {
 // Builds the shell of `shape` whose centre of mass (shape coordinates) is
 // `com`, placed at world pose (c, R). Surface layout: layers at depths
 // (l + 1/2) dp inside the surface along the normal, outer points evenly
-// spaced (points that two faces put at one place, along edges and corners,
-// are kept once); lattice layout: the fluid-lattice nodes within `layers` dp
+// spaced (of points closer than dp/2, as two faces put along an edge, only
+// the first is kept); lattice layout: the fluid-lattice nodes within `layers` dp
 // inside the surface (the seed study's choice), normals from the closest
 // surface point.
 BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,

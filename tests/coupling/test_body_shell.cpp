@@ -74,9 +74,9 @@ TEST(BodyShell, ParticlesApartAndElementsClosed) {
                   closest / dp, s.surface_area.size(), area, c.shape.surface_measure(),
                   closure.norm() / area);
       // Surface layers are dp apart along the normal, points ~dp apart
-      // along the surface: nothing closer than half a spacing (a duplicate
-      // is 0). Lattice nodes are a spacing apart.
-      EXPECT_GT(closest, (layout == ShellLayout::Lattice ? 0.999 : 0.5) * dp);
+      // along the surface, crowded points merged below dp/2 (a duplicate
+      // would be 0). Lattice nodes are a spacing apart.
+      EXPECT_GE(closest, (layout == ShellLayout::Lattice ? 0.999 : 0.5) * dp);
       EXPECT_NEAR(area, c.shape.surface_measure(), 1e-3 * c.shape.surface_measure());
       EXPECT_LT(closure.norm(), 1e-13 * area);
     }

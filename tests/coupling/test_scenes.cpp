@@ -63,7 +63,9 @@ TEST(Scenes, CoupledScenesCheckAndRun) {
     EXPECT_GE(b.rows.size(), 3 * s.bodies.size());
     for (const auto& row : b.rows)
       for (double v : row)
-        if (!std::isnan(v)) EXPECT_TRUE(std::isfinite(v));
+        if (!std::isnan(v)) {
+          EXPECT_TRUE(std::isfinite(v));
+        }
     if (!s.lines.empty()) {
       const test::Table m = test::read_table(out / "moorings.csv");
       std::set<std::string> lines;

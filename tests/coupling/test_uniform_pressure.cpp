@@ -132,7 +132,7 @@ TEST(UniformPressure, ClosedShells2D) {
 
 // Surface placement: the fluid lattice ends in a staircase along a smooth
 // shell, so at the first evaluation the gap between fluid and shell varies
-// along the surface and the pairwise force does not vanish (up to 8 % of
+// along the surface and the pairwise force does not vanish (up to 6 % of
 // p S for the 30-degree wedge). The fluid then moves to close the
 // imbalance: held at uniform pressure in a closed tank, the fixed body's
 // force averaged over 0.05-0.1 s is checked against p S.

@@ -206,6 +206,7 @@ TEST(Diffusion, FourtakasHydrostaticTermMatchesPublishedForm) {
   f.rho0_over_B = f.rho0 / B;
   PairGeometry<2> geo;
   geo.r2 = 1.0;
+  geo.inv_r2_eta2 = 1.0;  // eta = 0
   geo.F = 1.0;  // rate = (rho_a - rho_b - hydro) * r2 F / r2 * m_b / rho_b
   geo.rho_a = geo.rho_b = 1000.0;
   geo.v = Vec<2>::Zero();

@@ -90,22 +90,34 @@ TEST(Solver, DtCapAndHealth) {
   EXPECT_NE(fault->message.find("non-finite"), std::string::npos) << fault->message;
 }
 
-// Shepard: rho_a = sum m_b W / sum (m_b / rho_b) W. A uniform density stays
-// exactly uniform (even at the free surface); a field rho0 (1 + eps_a) is
+// Shepard: rho_a = sum m_b W / sum (m_b / rho_b) W over every neighbour,
+// walls included. A uniform density stays exactly uniform (even at the free
+// surface and beside a wall); a wall's density enters its fluid neighbours'
+// sums (so a wall never makes the sum one-sided); a field rho0 (1 + eps_a) is
 // smoothed towards its mean, the mean is kept to first order; walls untouched.
 TEST(Solver, ShepardFilter) {
   const Real dp = 0.01, h = 0.013;
   ParticleSet<2> ps = test::fluid_block<2>(Vec<2>::Zero(), Vec<2>(0.2, 0.2), dp);
-  ps.add(Vec<2>(-0.005, 0.1), Vec<2>::Zero(), 1234.0, 0.1, ParticleKind::Wall);
+  ps.add(Vec<2>(-0.005, 0.1), Vec<2>::Zero(), 1000.0, 0.1, ParticleKind::Wall);
   NeighborGrid<2> grid(2.0 * h);
   grid.build(ps.position);
   const CubicSpline<2> k(h);
   apply_shepard_filter(ps, grid, k);
-  for (std::size_t i = 0; i + 1 < ps.size(); ++i) EXPECT_NEAR(ps.density[i], 1000.0, 1e-10);
+  for (std::size_t i = 0; i < ps.size(); ++i) EXPECT_NEAR(ps.density[i], 1000.0, 1e-10);
+  // A denser wall particle raises the fluid next to it, and only there.
+  ps.density.back() = 1234.0;
+  apply_shepard_filter(ps, grid, k);
+  for (std::size_t i = 0; i + 1 < ps.size(); ++i) {
+    const Real dist = (ps.position[i] - ps.position.back()).norm();
+    if (dist < 2.0 * h) EXPECT_GT(ps.density[i], 1000.0 + 1e-6);
+    else EXPECT_NEAR(ps.density[i], 1000.0, 1e-10);
+    ps.density[i] = 1000.0;
+  }
   EXPECT_EQ(ps.density.back(), 1234.0);
+  ps.density.back() = 1000.0;
 
   test::perturb(ps, 0.0, 0.01, 11);
-  ps.density.back() = 1234.0;
+  ps.density.back() = 1000.0;
   Real var0 = 0.0, var1 = 0.0, mean0 = 0.0, mean1 = 0.0;
   const std::size_t nf = ps.size() - 1;
   for (std::size_t i = 0; i < nf; ++i) mean0 += ps.density[i] / nf;
@@ -113,7 +125,7 @@ TEST(Solver, ShepardFilter) {
   apply_shepard_filter(ps, grid, k);
   for (std::size_t i = 0; i < nf; ++i) mean1 += ps.density[i] / nf;
   for (std::size_t i = 0; i < nf; ++i) var1 += std::pow(ps.density[i] - mean1, 2) / nf;
-  EXPECT_EQ(ps.density.back(), 1234.0);
+  EXPECT_EQ(ps.density.back(), 1000.0);
   EXPECT_LT(var1, 0.2 * var0);  // random noise is mostly removed in one pass
   EXPECT_NEAR(mean1, mean0, 0.1 * std::sqrt(var0));
 }
