@@ -1,7 +1,7 @@
 // SceneConfig: the whole scene as plain C++ structs, every default filled in.
 //
 // Filled by load_scene() (configs/scene_loader.h), the one place that reads
-// YAML. Nothing here depends on yaml-cpp. configs/KEYS.md lists the YAML
+// YAML. Nothing here depends on yaml-cpp. the README (Scene keys) lists the YAML
 // key behind every field.
 //
 // Conventions (see shared/design/ARCHITECTURE.md):

@@ -134,7 +134,12 @@ RunResult Simulation<Dim>::run() {
     const Real cap = std::min(tc.end - solver_->time(), tc.dt_max > 0 ? tc.dt_max : 1e30);
     const Real t_before = solver_->time();
     const Real dt = solver_->step(cap);
-    if (bodies_) bodies_->after_fluid_step(solver_->time(), dt, solver_->particles(), solver_->derivatives());
+    if (bodies_) {
+      bodies_->after_fluid_step(solver_->time(), dt, solver_->particles(), solver_->derivatives());
+      // Shells at the end of the step, from the engine's new pose when the
+      // interval just ended: probes and snapshots see the bodies where they are.
+      bodies_->place_shells(solver_->time(), solver_->particles());
+    }
     const Real t = solver_->time();
     const bool last = t >= tc.end * (1.0 - 1e-12);
     if (!std::isfinite(dt) || !std::isfinite(t)) {

@@ -76,7 +76,6 @@ Real FluidSolver<Dim>::step(Real dt_cap) {
     else
       apply_shepard_filter(ps_, grid_, WendlandC2<Dim>(opt_.h));
   }
-  if (motion_) motion_(t_, ps_);
   const double after = timings_.forces + timings_.neighbor_search + timings_.boundary_motion;
   timings_.update += (omp_get_wtime() - t_start) - (after - before);
   return dt;
