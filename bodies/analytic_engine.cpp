@@ -103,18 +103,7 @@ void AnalyticEngine::advance(Real dt) {
 
 BodyState AnalyticEngine::state(int index) const {
   const Body& b = body_at(index);
-  switch (b.description.motion) {
-    case MotionKind::Fixed: {
-      BodyState s;
-      s.position = b.description.position;
-      s.orientation = b.description.orientation;
-      return s;
-    }
-    case MotionKind::Prescribed:
-      return prescribed_state(b.description, time_);
-    case MotionKind::Free:
-      break;
-  }
+  if (auto k = kinematic_state(b.description, time_)) return *k;
   BodyState s;
   s.position = b.sim.position;
   s.orientation = b.frame.shape_orientation(b.sim.orientation);

@@ -266,18 +266,7 @@ void BulletEngine::advance(Real dt) {
 
 BodyState BulletEngine::state(int index) const {
   const Impl::Body& b = impl_->body_at(index);
-  switch (b.description.motion) {
-    case MotionKind::Fixed: {
-      BodyState s;
-      s.position = b.description.position;
-      s.orientation = b.description.orientation;
-      return s;
-    }
-    case MotionKind::Prescribed:
-      return prescribed_state(b.description, impl_->time);
-    case MotionKind::Free:
-      break;
-  }
+  if (auto k = kinematic_state(b.description, impl_->time)) return *k;
   const btTransform& t = b.rigid->getCenterOfMassTransform();
   BodyState s;
   s.position = from_bt(t.getOrigin());

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bodies/prescribed_state.h"
+
 namespace floatsph {
 
 Substeps plan_substeps(Real dt, Real max_substep) {
@@ -25,6 +27,22 @@ MooringState evaluate_mooring_state(const MooringLine& line, const BodyDescripti
   out.stretch = mf.stretch;
   out.force = mf.force;
   return out;
+}
+
+std::optional<BodyState> kinematic_state(const BodyDescription& body, Real t) {
+  switch (body.motion) {
+    case MotionKind::Fixed: {
+      BodyState s;
+      s.position = body.position;
+      s.orientation = body.orientation;
+      return s;
+    }
+    case MotionKind::Prescribed:
+      return prescribed_state(body, t);
+    case MotionKind::Free:
+      break;
+  }
+  return std::nullopt;
 }
 
 }  // namespace floatsph

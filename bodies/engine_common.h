@@ -5,6 +5,8 @@
 #include "bodies/body_engine.h"
 #include "bodies/mooring_law.h"
 
+#include <optional>
+
 namespace floatsph {
 
 struct Substeps {
@@ -18,5 +20,9 @@ Substeps plan_substeps(Real dt, Real max_substep);
 // A line's tension, stretch and force from its body's current state.
 MooringState evaluate_mooring_state(const MooringLine& line, const BodyDescription& body,
                                     const BodyState& state);
+
+// The state of a fixed or prescribed body at time t; empty for a free body,
+// whose state only its engine knows.
+std::optional<BodyState> kinematic_state(const BodyDescription& body, Real t);
 
 }  // namespace floatsph

@@ -21,6 +21,24 @@ Vec<Dim> drift_velocity(const ParticleSet<Dim>& ps, const Derivatives<Dim>& d, i
   return d.xsph.empty() ? ps.velocity[i] : Vec<Dim>(ps.velocity[i] + d.xsph[i]);
 }
 
+// The predictor half step shared by both integrators: x += h (v + xsph),
+// v += h a, rho += h drho for fluid; boundary densities follow with DBC.
+template <int Dim>
+void predict_half_step(ParticleSet<Dim>& ps, const Derivatives<Dim>& d, Real h,
+                       const IntegratorSettings& s) {
+  const int n = static_cast<int>(ps.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    if (ps.kind[i] == ParticleKind::Fluid) {
+      ps.position[i] += h * drift_velocity(ps, d, i);
+      ps.velocity[i] += h * d.acceleration[i];
+      ps.density[i] += h * d.density_rate[i];
+    } else if (s.boundary_density) {
+      ps.density[i] = std::max(ps.density[i] + h * d.density_rate[i], s.rho0);
+    }
+  }
+}
+
 // Symplectic position Verlet (Leimkuhler et al. 1996) as in DualSPHysics
 // (Dominguez et al. 2022): half-step predictor, forces at the half step,
 // corrector with rho^{n+1} = rho^n (2 - eps)/(2 + eps), eps = -(drho/rho)^{n+1/2} dt.
@@ -34,18 +52,9 @@ class Symplectic final : public Integrator<Dim> {
     const Real dt = choose_dt();
     const Real h = 0.5 * dt;
     saved_.save(ps);
-    const int n = static_cast<int>(ps.size());
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      if (ps.kind[i] == ParticleKind::Fluid) {
-        ps.position[i] += h * drift_velocity(ps, d, i);
-        ps.velocity[i] += h * d.acceleration[i];
-        ps.density[i] += h * d.density_rate[i];
-      } else if (s_.boundary_density) {
-        ps.density[i] = std::max(ps.density[i] + h * d.density_rate[i], s_.rho0);
-      }
-    }
+    predict_half_step(ps, d, h, s_);
     evaluate(t + h);
+    const int n = static_cast<int>(ps.size());
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
       const bool fluid = ps.kind[i] == ParticleKind::Fluid;
@@ -56,9 +65,7 @@ class Symplectic final : public Integrator<Dim> {
       }
       if (fluid) {
         ps.velocity[i] = saved_.v[i] + dt * d.acceleration[i];
-        const Vec<Dim> drift =
-            d.xsph.empty() ? ps.velocity[i] : Vec<Dim>(ps.velocity[i] + d.xsph[i]);
-        ps.position[i] += h * drift;
+        ps.position[i] += h * drift_velocity(ps, d, i);
       }
     }
     return dt;
@@ -82,7 +89,7 @@ class PredictorCorrector final : public Integrator<Dim> {
     const Real dt = choose_dt();
     const Real h = 0.5 * dt;
     saved_.save(ps);
-    half_update(ps, d, h);
+    predict_half_step(ps, d, h, s_);
     evaluate(t + h);
     // Correct from the saved state with the half-step derivatives.
     const int n = static_cast<int>(ps.size());
@@ -92,7 +99,6 @@ class PredictorCorrector final : public Integrator<Dim> {
       ps.velocity[i] = saved_.v[i];
       ps.density[i] = saved_.rho[i];
     }
-    // half_update uses the velocity at the half step for the drift, so take it first.
     half_update_corrector(ps, d, h);
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
@@ -110,19 +116,6 @@ class PredictorCorrector final : public Integrator<Dim> {
   }
 
  private:
-  void half_update(ParticleSet<Dim>& ps, const Derivatives<Dim>& d, Real h) {
-    const int n = static_cast<int>(ps.size());
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      if (ps.kind[i] == ParticleKind::Fluid) {
-        ps.position[i] += h * drift_velocity(ps, d, i);
-        ps.velocity[i] += h * d.acceleration[i];
-        ps.density[i] += h * d.density_rate[i];
-      } else if (s_.boundary_density) {
-        ps.density[i] = std::max(ps.density[i] + h * d.density_rate[i], s_.rho0);
-      }
-    }
-  }
   // Corrector: v^{1/2} = v^n + h a^{1/2}, x^{1/2} = x^n + h (v^{1/2} + xsph^{1/2}).
   void half_update_corrector(ParticleSet<Dim>& ps, const Derivatives<Dim>& d, Real h) {
     const int n = static_cast<int>(ps.size());
