@@ -130,7 +130,7 @@ int run_benchmark_cli(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     if (std::string(argv[i]) != "--accuracy") continue;
     std::vector<double> dps{0.02, 0.01};
-    std::string ref = std::string(FLOATSPH_DEFAULT_SHARED) + "/reference/dam_break/martin_moyce_1952_front.csv";
+    std::string ref = std::string(FLOATSPH_REFERENCE_DIR) + "/dam_break/martin_moyce_1952_front.csv";
     int threads = omp_get_max_threads();
     for (int k = 0; k < argc; ++k) {
       const std::string a = argv[k];

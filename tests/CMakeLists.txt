@@ -13,7 +13,7 @@ foreach(area sph io configs bodies coupling integration)
     target_link_libraries(test_${area} PRIVATE ${area_libs_${area}} GTest::gtest_main)
     target_compile_definitions(test_${area} PRIVATE
       FLOATSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-      FLOATSPH_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+      FLOATSPH_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/tests/reference")
     if(area STREQUAL "integration" OR area STREQUAL "coupling")
       add_dependencies(test_${area} floatsph)
       target_compile_definitions(test_${area} PRIVATE FLOATSPH_BINARY="$<TARGET_FILE:floatsph>")

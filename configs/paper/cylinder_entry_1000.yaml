@@ -1,7 +1,7 @@
 # Free-falling circular cylinder, D = 0.11 m, 1000 kg/m3 (Greenhow & Lin
 # 1983), water 0.30 m deep, entering at the measured 2.955 m/s. The study
 # (Vandamme, Zou & Reeve): cubic spline, coefh 0.9, laminar + SPS 1e-6,
-# dp = 6.5 mm. Reference: ../shared/reference/cylinder_entry/rho1000_*.csv.
+# dp = 6.5 mm. Reference: tests/reference/cylinder_entry/rho1000_*.csv.
 #
 # The drop from 0.5 m is not simulated: the cylinder starts with its lowest
 # point 1 mm above the still-water level z = 0.30 (centre at 0.30 + 0.055 +

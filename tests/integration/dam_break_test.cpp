@@ -37,7 +37,7 @@ namespace floatsph::integration {
 namespace {
 
 TEST(DamBreak2d, FrontAgainstMartinMoyce) {
-  const Csv ref = read_csv(shared_dir() / "reference/dam_break/martin_moyce_1952_front.csv");
+  const Csv ref = read_csv(reference_dir() / "dam_break/martin_moyce_1952_front.csv");
   ASSERT_EQ(ref.header.size(), 2u);
   ASSERT_EQ(ref.header[0], "T");
   ASSERT_EQ(ref.header[1], "Z");

@@ -22,8 +22,9 @@ namespace fs = std::filesystem;
 inline fs::path source_dir() {
   return fs::path(FLOATSPH_SOURCE_DIR);
 }
-inline fs::path shared_dir() {
-  return fs::path(FLOATSPH_SHARED_DIR);
+// The published reference data carried in the repository (tests/reference).
+inline fs::path reference_dir() {
+  return fs::path(FLOATSPH_REFERENCE_DIR);
 }
 inline fs::path scene_file(const std::string& name) {
   return source_dir() / "configs" / name;

@@ -465,7 +465,7 @@ def analyse_cylinder_entry(case, out_dir, summary, dp):
     T = (t - t0) * math.sqrt(G / D)
     P = (zs - low) / D
     runner.write_csv(os.path.join(out_dir, "series.csv"), ["t", "T_sqrt_g_over_D", "penetration_over_D"], [t, T, P])
-    ref = os.path.join(runner.SHARED_DIR, "reference", "cylinder_entry")
+    ref = os.path.join(runner.REFERENCE_DIR, "cylinder_entry")
     exp = runner.read_two_columns(os.path.join(ref, "rho%d_experimental.csv" % rho_b))
     sph = runner.read_two_columns(os.path.join(ref, "rho%d_SPH.csv" % rho_b))
     bem = runner.read_two_columns(os.path.join(ref, "rho%d_BEM.csv" % rho_b))

@@ -10,7 +10,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE_DIR = os.path.abspath(os.path.join(HERE, "..", ".."))
-SHARED_DIR = os.path.abspath(os.path.join(SOURCE_DIR, "..", "shared"))
+REFERENCE_DIR = os.path.join(SOURCE_DIR, "tests", "reference")
 CONFIG_DIR = os.path.join(SOURCE_DIR, "configs", "paper")
 
 
