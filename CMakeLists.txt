@@ -14,6 +14,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian's double-precision Bullet; see shared/design/BULLET.md.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)

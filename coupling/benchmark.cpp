@@ -4,8 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,23 +38,6 @@ scheme:
                 std::sqrt(2.0 / static_cast<double>(n)));
   return load_scene_from_string(yaml, {}, "benchmark");
 }
-
-namespace {
-
-std::vector<long> parse_list(const char* text) {
-  std::vector<long> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const long v = std::strtol(item.c_str(), &end, 10);
-    if (*end != '\0' || v <= 0) return {};
-    out.push_back(v);
-  }
-  return out;
-}
-
-}  // namespace
 
 // Martin & Moyce (1952) Table 2: T = t sqrt(2g/a), Z = x_front / a.
 std::vector<std::pair<double, double>> read_front_reference(const std::string& path) {
@@ -126,55 +107,20 @@ int run_accuracy(const std::vector<double>& dps, const std::string& reference, i
   return 0;
 }
 
-int run_benchmark_cli(int argc, char** argv) {
-  for (int i = 0; i < argc; ++i) {
-    if (std::string(argv[i]) != "--accuracy") continue;
-    std::vector<double> dps{0.02, 0.01};
-    std::string ref = std::string(FLOATSPH_REFERENCE_DIR) + "/dam_break/martin_moyce_1952_front.csv";
-    int threads = omp_get_max_threads();
-    for (int k = 0; k < argc; ++k) {
-      const std::string a = argv[k];
-      if (k + 1 >= argc) break;
-      if (a == "--dps") {
-        dps.clear();
-        std::stringstream ss(argv[k + 1]);
-        std::string item;
-        while (std::getline(ss, item, ',')) dps.push_back(std::atof(item.c_str()));
-      } else if (a == "--reference") {
-        ref = argv[k + 1];
-      } else if (a == "--threads") {
-        threads = std::atoi(argv[k + 1]);
-      }
-    }
-    for (double d : dps)
-      if (!(d > 0.0)) {
-        std::fprintf(stderr, "floatsph benchmark: --dps needs positive spacings\n");
-        return 2;
-      }
-    return run_accuracy(dps, ref, std::max(1, threads));
+int run_benchmark(const BenchmarkOptions& options) {
+  if (options.accuracy) {
+    const std::string reference =
+        options.reference.empty()
+            ? std::string(FLOATSPH_REFERENCE_DIR) + "/dam_break/martin_moyce_1952_front.csv"
+            : options.reference;
+    const int threads =
+        options.threads.empty() ? omp_get_max_threads() : static_cast<int>(options.threads[0]);
+    return run_accuracy(options.dps, reference, threads);
   }
-  std::vector<long> sizes{10000, 40000, 160000};
-  std::vector<long> threads{1, 2};
-  long steps_override = 0;
-  for (int i = 0; i < argc; ++i) {
-    const std::string a = argv[i];
-    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
-    if ((a == "--sizes" || a == "--threads" || a == "--steps") && !v) {
-      std::fprintf(stderr, "floatsph benchmark: %s needs a value\n", a.c_str());
-      return 2;
-    }
-    if (a == "--sizes") sizes = parse_list(v), ++i;
-    else if (a == "--threads") threads = parse_list(v), ++i;
-    else if (a == "--steps") steps_override = std::atol(v), ++i;
-    else {
-      std::fprintf(stderr, "floatsph benchmark: unknown option '%s'\n", a.c_str());
-      return 2;
-    }
-    if (sizes.empty() || threads.empty() || (a == "--steps" && steps_override <= 0)) {
-      std::fprintf(stderr, "floatsph benchmark: %s needs positive integers\n", a.c_str());
-      return 2;
-    }
-  }
+  const std::vector<long>& sizes = options.sizes;
+  const std::vector<long> threads = options.threads.empty() ? std::vector<long>{1, 2}
+                                                            : options.threads;
+  const long steps_override = options.steps;
   std::printf("# 2D dam break (Koshizuka & Oka layout), Wendland C2, h = sqrt(2) dp, symplectic,\n"
               "# artificial viscosity 0.02, Fourtakas diffusion 0.1, DBC; two force evaluations per step\n");
   std::printf("%10s %10s %8s %6s %8s %10s %14s %8s %8s %8s\n", "fluid", "particles", "threads",

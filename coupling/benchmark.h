@@ -4,6 +4,9 @@
 // seconds, particle-steps per second and where the time goes.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "configs/scene_config.h"
 
 namespace floatsph {
@@ -11,6 +14,17 @@ namespace floatsph {
 // The benchmark scene with about `fluid_particles` fluid particles.
 SceneConfig dam_break_benchmark_scene(long fluid_particles);
 
-int run_benchmark_cli(int argc, char** argv);
+// The choices of `floatsph benchmark` (parsed in coupling/command_line.cpp).
+struct BenchmarkOptions {
+  std::vector<long> sizes{10000, 40000, 160000};  // --sizes: fluid particle counts
+  std::vector<long> threads;            // --threads (empty: 1,2; with --accuracy all cores)
+  long steps = 0;                       // --steps per measurement (0: 8e6 / particles, at least 20)
+  bool accuracy = false;                // --accuracy: the front against Martin & Moyce instead
+  std::vector<double> dps{0.02, 0.01};  // --dps of the accuracy runs
+  std::string reference;                // --reference table (empty: the one in tests/reference)
+};
+
+// Runs the speed or the accuracy benchmark; returns the exit code.
+int run_benchmark(const BenchmarkOptions& options);
 
 }  // namespace floatsph

@@ -58,8 +58,8 @@ void RunOutput::flush() const {
   if (with_moorings_) moorings_.flush(dir_ / "moorings.csv");
 }
 
-void RunOutput::write_summary(const JsonObject& summary) const {
-  summary.write(dir_ / "summary.json");
+void RunOutput::write_summary(const nlohmann::ordered_json& summary) const {
+  write_json_file(dir_ / "summary.json", summary);
 }
 
 template void RunOutput::snapshot<2>(double, const ParticleSet<2>&);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "sph/io/csv_series.h"
-#include "sph/io/json_writer.h"
+#include "sph/io/json_file.h"
 #include "sph/io/pvd_writer.h"
 #include "sph/io/vtu_writer.h"
 #include "sph/particle_set.h"
@@ -30,7 +30,7 @@ class RunOutput {
   void snapshot(double t, const ParticleSet<Dim>& ps);
   // Rewrites the time-series files whole.
   void flush() const;
-  void write_summary(const JsonObject& summary) const;
+  void write_summary(const nlohmann::ordered_json& summary) const;
 
   static const std::vector<std::string>& body_columns();
   static const std::vector<std::string>& mooring_columns();

@@ -83,35 +83,33 @@ void Simulation<Dim>::record(Real t) {
 }
 
 template <int Dim>
-JsonObject Simulation<Dim>::summary(const RunResult& r, const std::string& status) const {
+nlohmann::ordered_json Simulation<Dim>::summary(const RunResult& r,
+                                                const std::string& status) const {
   const auto& ps = solver_->particles();
   const auto& o = solver_->options();
   const auto& tm = solver_->timings();
-  JsonObject particles;
-  particles.set("fluid", ps.count(ParticleKind::Fluid))
-      .set("wall", ps.count(ParticleKind::Wall))
-      .set("body", ps.count(ParticleKind::Body));
-  JsonObject timings;
-  timings.set("neighbor_search", tm.neighbor_search)
-      .set("forces", tm.forces)
-      .set("update", tm.update)
-      .set("boundary_motion", tm.boundary_motion)
-      .set("bodies", bodies_ ? bodies_->body_seconds() : 0.0);
-  JsonObject s;
-  s.set("status", status)
-      .set("message", r.message)
-      .set("dimension", Dim)
-      .set("particles", particles)
-      .set("steps", r.steps)
-      .set("sim_time", r.sim_time)
-      .set("wall_seconds", r.wall_seconds)
-      .set("particle_steps_per_second", r.particle_steps_per_second)
-      .set("threads", threads_)
-      .set("dp", o.dp)
-      .set("h", o.h)
-      .set("sound_speed", o.c0)
-      .set("timings", timings)
-      .set("scene", RawJson{scene_to_json(scene_)});
+  nlohmann::ordered_json s;
+  s["status"] = status;
+  s["message"] = r.message;
+  s["dimension"] = Dim;
+  s["particles"] = {{"fluid", ps.count(ParticleKind::Fluid)},
+                    {"wall", ps.count(ParticleKind::Wall)},
+                    {"body", ps.count(ParticleKind::Body)}};
+  s["steps"] = r.steps;
+  s["sim_time"] = r.sim_time;
+  s["wall_seconds"] = r.wall_seconds;
+  s["particle_steps_per_second"] = r.particle_steps_per_second;
+  s["threads"] = threads_;
+  s["dp"] = o.dp;
+  s["h"] = o.h;
+  s["sound_speed"] = o.c0;
+  s["timings"] = {{"neighbor_search", tm.neighbor_search},
+                  {"forces", tm.forces},
+                  {"update", tm.update},
+                  {"boundary_motion", tm.boundary_motion},
+                  {"bodies", bodies_ ? bodies_->body_seconds() : 0.0}};
+  // The resolved scene, as configs/ writes it.
+  s["scene"] = nlohmann::ordered_json::parse(scene_to_json(scene_));
   return s;
 }
 

@@ -41,7 +41,7 @@ class Simulation {
 
  private:
   void record(Real t);
-  JsonObject summary(const RunResult& r, const std::string& status) const;
+  nlohmann::ordered_json summary(const RunResult& r, const std::string& status) const;
 
   SceneConfig scene_;
   RunOptions options_;

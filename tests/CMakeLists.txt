@@ -10,7 +10,8 @@ foreach(area sph io configs bodies coupling integration)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(sources)
     add_executable(test_${area} ${sources})
-    target_link_libraries(test_${area} PRIVATE ${area_libs_${area}} GTest::gtest_main)
+    target_link_libraries(test_${area} PRIVATE ${area_libs_${area}} nlohmann_json::nlohmann_json
+                          GTest::gtest_main)
     target_compile_definitions(test_${area} PRIVATE
       FLOATSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       FLOATSPH_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/tests/reference")

@@ -3,7 +3,7 @@
 
 #include "configs/scene_loader.h"
 #include "configs/scene_writer.h"
-#include "mini_json.h"
+#include "tests/json_reader.h"
 #include "scene_test_support.h"
 
 namespace floatsph::test {
@@ -53,36 +53,36 @@ TEST(Writer, JsonParsesAndHoldsResolvedValues) {
   const std::string text = scene_to_json(s);
   Json j;
   ASSERT_NO_THROW(j = parse_json(text)) << text;
-  ASSERT_EQ(j.kind, Json::Kind::Object);
-  EXPECT_EQ(j["name"].text, "dam_break_2d");
-  EXPECT_EQ(j["dimension"].number, 2);
-  EXPECT_EQ(j["gravity"].items.size(), 2u);
-  EXPECT_DOUBLE_EQ(j["gravity"][1].number, -9.81);
-  EXPECT_DOUBLE_EQ(j["fluid"]["dp"].number, 0.02);
-  EXPECT_TRUE(j["fluid"]["sound_speed_auto"].boolean);
-  EXPECT_DOUBLE_EQ(j["fluid"]["sound_speed"].number, s.fluid.sound_speed);
+  ASSERT_TRUE(j.is_object());
+  EXPECT_EQ(j.at("name").get<std::string>(), "dam_break_2d");
+  EXPECT_EQ(j.at("dimension").get<double>(), 2);
+  EXPECT_EQ(j.at("gravity").size(), 2u);
+  EXPECT_DOUBLE_EQ(j.at("gravity").at(1).get<double>(), -9.81);
+  EXPECT_DOUBLE_EQ(j.at("fluid").at("dp").get<double>(), 0.02);
+  EXPECT_TRUE(j.at("fluid").at("sound_speed_auto").get<bool>());
+  EXPECT_DOUBLE_EQ(j.at("fluid").at("sound_speed").get<double>(), s.fluid.sound_speed);
   // The file set modern keys explicitly; the preset fills only what it did not set.
-  EXPECT_EQ(j["scheme"]["preset"].text, "paper");
-  EXPECT_EQ(j["scheme"]["kernel"].text, "wendland_c2");
-  EXPECT_DOUBLE_EQ(j["scheme"]["h_over_dp"].number, 1.5);
-  EXPECT_DOUBLE_EQ(j["scheme"]["smoothing_length"].number, 0.03);
-  EXPECT_EQ(j["scheme"]["shepard_every"].number, 30);
-  EXPECT_TRUE(j["scheme"]["xsph"]["enabled"].boolean);
-  EXPECT_EQ(j["coupling"]["interval_steps"].number, 10);
-  EXPECT_EQ(j["coupling"]["force"].text, "pressure_integration");
-  EXPECT_EQ(j["domain"]["tank"]["layers"].number, 3);
-  EXPECT_EQ(j["probes"].items.size(), 3u);
-  EXPECT_EQ(j["probes"][1]["at"][0].number, 4.0);
-  EXPECT_EQ(j["overrides"][0].text, "scheme.preset=paper");
-  EXPECT_TRUE(j.has("source_file"));
-  EXPECT_EQ(j["bodies"].kind, Json::Kind::Array);
+  EXPECT_EQ(j.at("scheme").at("preset").get<std::string>(), "paper");
+  EXPECT_EQ(j.at("scheme").at("kernel").get<std::string>(), "wendland_c2");
+  EXPECT_DOUBLE_EQ(j.at("scheme").at("h_over_dp").get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(j.at("scheme").at("smoothing_length").get<double>(), 0.03);
+  EXPECT_EQ(j.at("scheme").at("shepard_every").get<double>(), 30);
+  EXPECT_TRUE(j.at("scheme").at("xsph").at("enabled").get<bool>());
+  EXPECT_EQ(j.at("coupling").at("interval_steps").get<double>(), 10);
+  EXPECT_EQ(j.at("coupling").at("force").get<std::string>(), "pressure_integration");
+  EXPECT_EQ(j.at("domain").at("tank").at("layers").get<double>(), 3);
+  EXPECT_EQ(j.at("probes").size(), 3u);
+  EXPECT_EQ(j.at("probes").at(1).at("at").at(0).get<double>(), 4.0);
+  EXPECT_EQ(j.at("overrides").at(0).get<std::string>(), "scheme.preset=paper");
+  EXPECT_TRUE(j.contains("source_file"));
+  EXPECT_TRUE(j.at("bodies").is_array());
 }
 
 TEST(Writer, JsonCoefhResolved) {
   const SceneConfig s = load_scene_from_string(kMinimal2d, {"scheme.coefh=0.92"});
   const Json j = parse_json(scene_to_json(s));
-  EXPECT_NEAR(j["scheme"]["h_over_dp"].number, 0.92 * std::sqrt(2.0), 1e-15);
-  EXPECT_NEAR(j["scheme"]["coefh"].number, 0.92, 1e-15);
+  EXPECT_NEAR(j.at("scheme").at("h_over_dp").get<double>(), 0.92 * std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(j.at("scheme").at("coefh").get<double>(), 0.92, 1e-15);
 }
 
 TEST(Writer, JsonWithBodies) {
@@ -90,19 +90,19 @@ TEST(Writer, JsonWithBodies) {
   const std::string text = scene_to_json(s);
   Json j;
   ASSERT_NO_THROW(j = parse_json(text)) << text;
-  const Json& wedge = j["bodies"][0];
-  EXPECT_EQ(wedge["shape"]["type"].text, "wedge");
-  EXPECT_DOUBLE_EQ(wedge["mass"].number, 241);
-  EXPECT_TRUE(wedge["mass_given"].boolean);
-  EXPECT_GT(wedge["density"].number, 0);
-  EXPECT_EQ(wedge["orientation"]["quaternion"].items.size(), 4u);
-  EXPECT_EQ(wedge["dofs"].items.size(), 1u);
-  EXPECT_EQ(j["bodies"][1]["prescribed"]["table"][1].items.size(), 3u);
-  EXPECT_DOUBLE_EQ(j["bodies"][1]["inertia"].number, 0.7);
-  EXPECT_EQ(j["moorings"][1]["law"].text, "linear");
-  EXPECT_FALSE(j["moorings"][1].has("k2"));
-  EXPECT_EQ(j["joints"][0]["other"].text, "paddle");
-  EXPECT_EQ(j["probes"][2]["direction"].text, "min");
+  const Json& wedge = j.at("bodies").at(0);
+  EXPECT_EQ(wedge.at("shape").at("type").get<std::string>(), "wedge");
+  EXPECT_DOUBLE_EQ(wedge.at("mass").get<double>(), 241);
+  EXPECT_TRUE(wedge.at("mass_given").get<bool>());
+  EXPECT_GT(wedge.at("density").get<double>(), 0);
+  EXPECT_EQ(wedge.at("orientation").at("quaternion").size(), 4u);
+  EXPECT_EQ(wedge.at("dofs").size(), 1u);
+  EXPECT_EQ(j.at("bodies").at(1).at("prescribed").at("table").at(1).size(), 3u);
+  EXPECT_DOUBLE_EQ(j.at("bodies").at(1).at("inertia").get<double>(), 0.7);
+  EXPECT_EQ(j.at("moorings").at(1).at("law").get<std::string>(), "linear");
+  EXPECT_FALSE(j.at("moorings").at(1).contains("k2"));
+  EXPECT_EQ(j.at("joints").at(0).at("other").get<std::string>(), "paddle");
+  EXPECT_EQ(j.at("probes").at(2).at("direction").get<std::string>(), "min");
 }
 
 TEST(Writer, JsonEscapesText) {

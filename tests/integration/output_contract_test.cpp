@@ -9,9 +9,12 @@
 #include <string>
 
 #include "integration_util.h"
-#include "mini_json.h"
+#include "tests/json_reader.h"
 
 namespace floatsph::integration {
+
+using test::Json;
+using test::parse_json;
 namespace {
 
 TEST(OutputContract, DamBreak2dShortRun) {
@@ -30,27 +33,27 @@ TEST(OutputContract, DamBreak2dShortRun) {
   const Json s = parse_json(read_text(out / "summary.json"));
   for (const char* key : {"status", "message", "dimension", "particles", "steps", "sim_time",
                           "wall_seconds", "particle_steps_per_second", "threads", "dp", "scene"})
-    EXPECT_TRUE(s.has(key)) << "summary.json has no " << key;
-  EXPECT_EQ(s["status"].text, "ok");
-  EXPECT_EQ(s["message"].kind, Json::Kind::String);
-  EXPECT_EQ(s["dimension"].number, 2);
+    EXPECT_TRUE(s.contains(key)) << "summary.json has no " << key;
+  EXPECT_EQ(s.at("status").get<std::string>(), "ok");
+  EXPECT_TRUE(s.at("message").is_string());
+  EXPECT_EQ(s.at("dimension").get<double>(), 2);
   // The column 1 m x 2 m at dp = 0.02: 50 x 100 lattice nodes.
-  EXPECT_EQ(s["particles"]["fluid"].number, 5000);
-  EXPECT_GT(s["particles"]["wall"].number, 0);
-  EXPECT_EQ(s["particles"]["body"].number, 0);
-  EXPECT_GT(s["steps"].number, 100);
-  EXPECT_NEAR(s["sim_time"].number, 0.05, 1e-9);
-  EXPECT_GT(s["wall_seconds"].number, 0);
-  EXPECT_GT(s["particle_steps_per_second"].number, 0);
-  EXPECT_EQ(s["threads"].number, 1);
-  EXPECT_DOUBLE_EQ(s["dp"].number, 0.02);
+  EXPECT_EQ(s.at("particles").at("fluid").get<double>(), 5000);
+  EXPECT_GT(s.at("particles").at("wall").get<double>(), 0);
+  EXPECT_EQ(s.at("particles").at("body").get<double>(), 0);
+  EXPECT_GT(s.at("steps").get<double>(), 100);
+  EXPECT_NEAR(s.at("sim_time").get<double>(), 0.05, 1e-9);
+  EXPECT_GT(s.at("wall_seconds").get<double>(), 0);
+  EXPECT_GT(s.at("particle_steps_per_second").get<double>(), 0);
+  EXPECT_EQ(s.at("threads").get<double>(), 1);
+  EXPECT_DOUBLE_EQ(s.at("dp").get<double>(), 0.02);
   // The fully resolved scene: the --set value and filled-in defaults.
-  const Json& scene = s["scene"];
-  EXPECT_EQ(scene["name"].text, "dam_break_2d");
-  EXPECT_NEAR(scene["time"]["end"].number, 0.05, 1e-12);
-  EXPECT_EQ(scene["time"]["dt_min"].kind, Json::Kind::Number);
-  EXPECT_EQ(scene["fluid"]["sound_speed"].kind, Json::Kind::Number);
-  EXPECT_EQ(scene["scheme"]["kernel"].text, "wendland_c2");
+  const Json& scene = s.at("scene");
+  EXPECT_EQ(scene.at("name").get<std::string>(), "dam_break_2d");
+  EXPECT_NEAR(scene.at("time").at("end").get<double>(), 0.05, 1e-12);
+  EXPECT_TRUE(scene.at("time").at("dt_min").is_number());
+  EXPECT_TRUE(scene.at("fluid").at("sound_speed").is_number());
+  EXPECT_EQ(scene.at("scheme").at("kernel").get<std::string>(), "wendland_c2");
 
   // probes.csv
   const std::string probes_text = read_text(out / "probes.csv");

@@ -9,9 +9,12 @@
 #include <string>
 
 #include "integration_util.h"
-#include "mini_json.h"
+#include "tests/json_reader.h"
 
 namespace floatsph::integration {
+
+using test::Json;
+using test::parse_json;
 namespace {
 
 TEST(Threads, OneAndTwoThreadsAreBitIdentical) {
@@ -38,9 +41,9 @@ TEST(Threads, OneAndTwoThreadsAreBitIdentical) {
   EXPECT_TRUE(v1 == v2) << "the t = 0.05 s snapshot differs between 1 and 2 threads";
   const Json s1 = parse_json(read_text(one / "summary.json"));
   const Json s2 = parse_json(read_text(two / "summary.json"));
-  EXPECT_EQ(s1["threads"].number, 1);
-  EXPECT_EQ(s2["threads"].number, 2);
-  EXPECT_EQ(s1["steps"].number, s2["steps"].number);
+  EXPECT_EQ(s1.at("threads").get<double>(), 1);
+  EXPECT_EQ(s2.at("threads").get<double>(), 2);
+  EXPECT_EQ(s1.at("steps").get<double>(), s2.at("steps").get<double>());
 }
 
 }  // namespace

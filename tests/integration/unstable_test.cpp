@@ -9,9 +9,12 @@
 #include <string>
 
 #include "integration_util.h"
-#include "mini_json.h"
+#include "tests/json_reader.h"
 
 namespace floatsph::integration {
+
+using test::Json;
+using test::parse_json;
 namespace {
 
 const char* kUnstable = R"(name: unstable
@@ -60,12 +63,12 @@ TEST(Unstable, StopsSaysWhenAndWhereKeepsOutputsExits1) {
 
   // summary.json is whole, says error and carries the message.
   const Json s = parse_json(read_text(out / "summary.json"));
-  EXPECT_EQ(s["status"].text, "error");
-  EXPECT_NE(s["message"].text.find("unstable at t = "), std::string::npos) << s["message"].text;
-  EXPECT_NE(r.err.find(s["message"].text), std::string::npos);
-  EXPECT_NEAR(s["sim_time"].number, t_fail, 1e-5 * t_fail);
-  EXPECT_GT(s["steps"].number, 0);
-  EXPECT_EQ(s["particles"]["fluid"].number, 400);
+  EXPECT_EQ(s.at("status").get<std::string>(), "error");
+  EXPECT_NE(s.at("message").get<std::string>().find("unstable at t = "), std::string::npos) << s.at("message").get<std::string>();
+  EXPECT_NE(r.err.find(s.at("message").get<std::string>()), std::string::npos);
+  EXPECT_NEAR(s.at("sim_time").get<double>(), t_fail, 1e-5 * t_fail);
+  EXPECT_GT(s.at("steps").get<double>(), 0);
+  EXPECT_EQ(s.at("particles").at("fluid").get<double>(), 400);
 
   // probes.csv holds the rows written before the failure, each whole.
   const Csv p = read_csv(out / "probes.csv");
