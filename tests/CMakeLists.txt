@@ -33,4 +33,6 @@ if(FLOATSPH_PYTHON3)
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_potential_flow.py)
   add_test(NAME SlammingTheory.Wedge
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_slamming_theory.py)
+  add_test(NAME ValidationReport.NoAbsolutePaths
+           COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_report_paths.py)
 endif()

@@ -26,6 +26,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from floatsph_validation import cases, runner, variants  # noqa: E402
+from floatsph_validation.shown_paths import without_absolute_paths  # noqa: E402
 from validate import run_and_analyse  # noqa: E402
 
 VARIANTS = variants.VARIANTS
@@ -120,11 +121,13 @@ def main():
                 p = order_from([x["dp"] for x in runs], [x["err"] for x in runs])
             for x in runs:
                 table.append(dict(case=case, variant=v, against=against, order=p, **x))
+    csv_lines = ["case,variant,dp,particles,wall_seconds,error,against,observed_order,status"]
+    for t in table:
+        csv_lines.append("%s,%s,%g,%s,%.2f,%.6g,\"%s\",%.3g,%s" % (t["case"], t["variant"], t["dp"], t["particles"],
+                                                                   t["wall"], t["err"], t["against"], t["order"],
+                                                                   t["status"]))
     with open(os.path.join(a.out, "convergence.csv"), "w") as f:
-        f.write("case,variant,dp,particles,wall_seconds,error,against,observed_order,status\n")
-        for t in table:
-            f.write("%s,%s,%g,%s,%.2f,%.6g,\"%s\",%.3g,%s\n" % (t["case"], t["variant"], t["dp"], t["particles"],
-                                                              t["wall"], t["err"], t["against"], t["order"], t["status"]))
+        f.write(without_absolute_paths("\n".join(csv_lines), a.out) + "\n")
     lines = ["# Run time against error", "",
              "Each run alone with `--threads %d`; dp = %s dp x (%s). Error: the case's first scored metric "
              "(validate.py) against its reference, or against the finest run where stated. Observed order: "
@@ -136,7 +139,7 @@ def main():
         lines.append("| %s | %s | %g | %s | %.1f | %.4g | %s | %.2f | %s |" % (
             t["case"], t["variant"], t["dp"], t["particles"], t["wall"], t["err"], t["against"], t["order"], t["status"]))
     with open(os.path.join(a.out, "CONVERGENCE.md"), "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write(without_absolute_paths("\n".join(lines), a.out) + "\n")
     for case in names:
         fig, ax = plt.subplots(figsize=(6, 4))
         for v in variants:

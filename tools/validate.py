@@ -17,6 +17,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 from floatsph_validation import cases, runner, variants  # noqa: E402
+from floatsph_validation.shown_paths import shown_path, without_absolute_paths  # noqa: E402
 
 
 def fmt(v):
@@ -51,8 +52,9 @@ def run_and_analyse(binary, case, level, out_root, threads, extra_sets=(), dp=No
     except Exception as e:  # noqa: BLE001
         res["rows"] = []
         res["status"] = "%s; analysis failed: %r" % (res["status"], e)
+    written = dict(res, out_dir=shown_path(out_dir, out_dir))
     with open(os.path.join(out_dir, "metrics.json"), "w") as f:
-        json.dump(res, f, indent=1, default=str)
+        f.write(without_absolute_paths(json.dumps(written, indent=1, default=str), out_dir) + "\n")
     return res
 
 
@@ -84,7 +86,7 @@ def write_report(path, level, by_variant, binary, threads):
     lines = ["# floatsph validation report — level `%s`" % level, "",
              "Binary: `%s`; each case run alone with `--threads %d`. Variants: %s (see tools/floatsph_validation/"
              "variants.py: `paper` is the study's scheme as configs/paper states it; `modern` is floatsph's)."
-             % (binary, threads, ", ".join("`%s`" % v for v in by_variant)), ""]
+             % (shown_path(binary, os.path.dirname(path)), threads, ", ".join("`%s`" % v for v in by_variant)), ""]
     for v, results in by_variant.items():
         lines += _variant_table(v, results)
     lines += ["## Not measured", "",
@@ -98,7 +100,7 @@ def write_report(path, level, by_variant, binary, threads):
               "", "Per-case folders (LEVEL/VARIANT/CASE) hold series.csv, PNG plots (reference laid over), "
               "metrics.json and the run itself."]
     with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write(without_absolute_paths("\n".join(lines), os.path.dirname(path)) + "\n")
 
 
 def main():

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tests/io/temp_dir.h"
+#include "tests/json_reader.h"
 
 namespace floatsph {
 namespace {
@@ -26,12 +27,12 @@ TEST(JsonFile, NumbersRoundTripExactly) {
   const double values[] = {0.1, 1e-300, 123456.789012345,       1.0 / 3.0,       -6.02214076e23,
                            0.0, 5e-324, 1.7976931348623157e308, 2.0 / 3.0 * 1e-7};
   ordered_json j;
-  for (std::size_t k = 0; k < std::size(values); ++k) j["v" + std::to_string(k)] = values[k];
+  for (double v : values) j["values"].push_back(v);
   j["big"] = std::uint64_t{18446744073709551615u};
   j["neg"] = std::int64_t{-9007199254740993};
   const ordered_json back = write_and_read(dir, j);
   for (std::size_t k = 0; k < std::size(values); ++k)
-    EXPECT_EQ(back["v" + std::to_string(k)].get<double>(), values[k]) << k;
+    EXPECT_EQ(back["values"][k].get<double>(), values[k]) << k;
   EXPECT_EQ(back["big"].get<std::uint64_t>(), 18446744073709551615u);
   EXPECT_EQ(back["neg"].get<std::int64_t>(), -9007199254740993);
 }
@@ -74,6 +75,16 @@ TEST(JsonFile, EscapesAndInvalidUtf8DoNotBreakTheFile) {
   EXPECT_EQ(back["bad"].get<std::string>(),
             "a\xef\xbf\xbd"
             "b");
+}
+
+// The tests' reader (tests/json_reader.h) is strict: a key named twice in one
+// object, or text after the value, is not JSON.
+TEST(JsonFile, TestReaderIsStrict) {
+  EXPECT_EQ(test::parse_json(R"({"a": {"b": 1}, "c": {"b": 2}})").at("c").at("b"), 2);
+  EXPECT_THROW(test::parse_json(R"({"a": 1, "a": 2})"), std::runtime_error);
+  EXPECT_THROW(test::parse_json(R"({"x": {"a": 1, "a": 2}})"), std::runtime_error);
+  EXPECT_THROW(test::parse_json(R"({"a": 1} x)"), nlohmann::json::parse_error);
+  EXPECT_THROW(test::parse_json(R"({"a": 01})"), nlohmann::json::parse_error);
 }
 
 }  // namespace
