@@ -48,9 +48,12 @@ Mat3 read_inertia(const Field& field, int dimension) {
   if (dimension == 2) {
     if (!field.is_scalar())
       field.fail("expected a number in 2D (I_yy per metre) (got " + field.shown() + ")");
-    inertia(1, 1) = field.real();
-    field.require(inertia(1, 1) > 0, "must be > 0");
-    return inertia;
+    const Real iyy = field.real();
+    field.require(iyy > 0, "must be > 0");
+    // A 2D body turns about y only (both engines lock x and z), but both
+    // invert all three principal moments: the x and z ones, which never act,
+    // are set to I_yy so that the tensor is positive definite.
+    return iyy * Mat3::Identity();
   }
   const auto rows = field.items();
   if (rows.size() == 3 && rows[0].is_scalar()) {

@@ -212,7 +212,7 @@ struct BodyConfig {
   Vec3 center_of_mass = Vec3::Zero();  // in shape coordinates; default the centroid
   bool center_of_mass_given = false;
   // About the centre of mass, body axes. Only when given: 2D gives I_yy per
-  // metre (stored at (1,1), the rest zero); 3D a full symmetric matrix.
+  // metre (I_yy times the identity: x and z never turn); 3D a full symmetric matrix.
   std::optional<Mat3> inertia;
   MotionChoice motion = MotionChoice::Free;
   Vec3 velocity = Vec3::Zero();          // initial (free) or constant part (prescribed)
