@@ -1,4 +1,5 @@
-// Command-line choices of one run that are not part of the scene.
+// Command-line choices of one run that are not part of the scene (parsed by
+// add_run_options in coupling/command_line.cpp, one line per option).
 #pragma once
 
 #include <filesystem>
