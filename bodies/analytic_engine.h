@@ -27,6 +27,8 @@ class AnalyticEngine : public BodyEngine {
   Real time() const override { return time_; }
   int body_count() const override { return static_cast<int>(bodies_.size()); }
   int mooring_count() const override { return static_cast<int>(moorings_.size()); }
+  void save_state(BinaryWriter& out) const override;
+  void restore_state(BinaryReader& in) override;
 
  private:
   struct Body {

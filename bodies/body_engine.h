@@ -8,6 +8,7 @@
 #include "bodies/contact_params.h"
 #include "bodies/hinge_description.h"
 #include "bodies/mooring_law.h"
+#include "sph/io/binary_stream.h"
 #include "sph/real.h"
 
 namespace floatsph {
@@ -62,6 +63,14 @@ class BodyEngine {
   virtual Real time() const = 0;
   virtual int body_count() const = 0;
   virtual int mooring_count() const = 0;
+
+  // Checkpoint between advances: everything the engine carries from one
+  // advance() to the next (poses, velocities, held wrenches, accelerations,
+  // time, hinge angles). restore_state() expects an engine built the same
+  // way (same bodies, moorings, hinges and walls, in the same order) and
+  // throws BinaryFormatError otherwise.
+  virtual void save_state(BinaryWriter& out) const = 0;
+  virtual void restore_state(BinaryReader& in) = 0;
 };
 
 }  // namespace floatsph

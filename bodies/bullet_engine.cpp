@@ -296,6 +296,88 @@ int BulletEngine::mooring_count() const {
   return static_cast<int>(impl_->moorings.size());
 }
 
+namespace {
+
+void put_bt(BinaryWriter& out, const btVector3& v) {
+  out.put(v.x()), out.put(v.y()), out.put(v.z());
+}
+
+btVector3 get_bt_vector(BinaryReader& in) {
+  const btScalar x = in.get<btScalar>(), y = in.get<btScalar>(), z = in.get<btScalar>();
+  return btVector3(x, y, z);
+}
+
+void put_bt(BinaryWriter& out, const btTransform& t) {
+  for (int r = 0; r < 3; ++r) put_bt(out, t.getBasis().getRow(r));
+  put_bt(out, t.getOrigin());
+}
+
+btTransform get_bt_transform(BinaryReader& in) {
+  btMatrix3x3 basis;
+  for (int r = 0; r < 3; ++r) basis[r] = get_bt_vector(in);
+  const btVector3 origin = get_bt_vector(in);
+  return btTransform(basis, origin);
+}
+
+}  // namespace
+
+// What a btRigidBody carries from one stepSimulation to the next without
+// contacts: its transforms, velocities and split-impulse velocities (forces
+// are cleared after each step; the inertia tensor follows from the pose).
+// Contact manifolds (their warm-start impulses) are not saved: a restart
+// rebuilds them, so a scene with contacts continues close to, but not
+// bit-identical with, the uninterrupted run (README "Checkpoint and restart").
+void BulletEngine::save_state(BinaryWriter& out) const {
+  const Impl& m = *impl_;
+  out.put(m.time);
+  out.put<std::uint64_t>(m.bodies.size());
+  for (const Impl::Body& b : m.bodies) {
+    const btRigidBody& r = *b.rigid;
+    put_bt(out, r.getWorldTransform());
+    put_bt(out, r.getInterpolationWorldTransform());
+    put_bt(out, r.getLinearVelocity());
+    put_bt(out, r.getAngularVelocity());
+    put_bt(out, r.getInterpolationLinearVelocity());
+    put_bt(out, r.getInterpolationAngularVelocity());
+    put_bt(out, r.getPushVelocity());
+    put_bt(out, r.getTurnVelocity());
+    out.put(b.fluid_force);
+    out.put(b.fluid_moment);
+    out.put(b.linear_acceleration);
+    out.put(b.angular_acceleration);
+  }
+  out.put<std::uint64_t>(m.hinges.size());
+  for (const Impl::Hinge& h : m.hinges) out.put(h.spring.tracked_angle());
+}
+
+void BulletEngine::restore_state(BinaryReader& in) {
+  Impl& m = *impl_;
+  const Real time = in.get<Real>();
+  if (in.get<std::uint64_t>() != m.bodies.size())
+    throw BinaryFormatError("the Bullet engine holds another number of bodies");
+  for (Impl::Body& b : m.bodies) {
+    btRigidBody& r = *b.rigid;
+    r.setWorldTransform(get_bt_transform(in));
+    r.setInterpolationWorldTransform(get_bt_transform(in));
+    r.setLinearVelocity(get_bt_vector(in));
+    r.setAngularVelocity(get_bt_vector(in));
+    r.setInterpolationLinearVelocity(get_bt_vector(in));
+    r.setInterpolationAngularVelocity(get_bt_vector(in));
+    r.setPushVelocity(get_bt_vector(in));
+    r.setTurnVelocity(get_bt_vector(in));
+    r.updateInertiaTensor();
+    in.get(b.fluid_force);
+    in.get(b.fluid_moment);
+    in.get(b.linear_acceleration);
+    in.get(b.angular_acceleration);
+  }
+  if (in.get<std::uint64_t>() != m.hinges.size())
+    throw BinaryFormatError("the Bullet engine holds another number of hinges");
+  for (Impl::Hinge& h : m.hinges) h.spring.set_tracked_angle(in.get<Real>());
+  m.time = time;
+  m.world->updateAabbs();
+}
+
 Real BulletEngine::hinge_angle(int hinge) const {
   if (hinge < 0 || hinge >= static_cast<int>(impl_->hinges.size())) {
     throw std::out_of_range("no hinge with index " + std::to_string(hinge));

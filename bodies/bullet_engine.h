@@ -31,6 +31,8 @@ class BulletEngine : public BodyEngine {
   Real time() const override;
   int body_count() const override;
   int mooring_count() const override;
+  void save_state(BinaryWriter& out) const override;
+  void restore_state(BinaryReader& in) override;
 
   // Current angle of a hinge's spring (see HingeDescription).
   Real hinge_angle(int hinge) const;

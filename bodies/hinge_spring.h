@@ -24,6 +24,10 @@ class HingeSpring {
   // Angle for the given orientations, continued from the last torque() call.
   Real angle(const Eigen::Quaterniond& q_a, const Eigen::Quaterniond& q_b) const;
 
+  // The angle tracked by the last torque() call (checkpoint state).
+  Real tracked_angle() const { return angle_; }
+  void set_tracked_angle(Real a) { angle_ = a; }
+
  private:
   HingeDescription hinge_;
   Vec3 axis0_;  // unit axis, world frame at the start

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "sph/derivatives.h"
+#include "sph/io/binary_stream.h"
 #include "sph/io/csv_series.h"
 #include "sph/particle_set.h"
 
@@ -26,6 +27,10 @@ class BodyCoupling {
   virtual int mooring_count() const = 0;
   // Seconds spent in the body engine and shell placement.
   virtual double body_seconds() const = 0;
+  // Checkpoint between fluid steps: the coupling interval in progress and
+  // the body engine's state. restore_state() expects the same scene.
+  virtual void save_state(BinaryWriter& out) const = 0;
+  virtual void restore_state(BinaryReader& in) = 0;
 };
 
 }  // namespace floatsph

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "coupling/benchmark.h"
+#include "coupling/checkpoint.h"
 #include "coupling/run_options.h"
 #include "coupling/simulation.h"
 
@@ -13,6 +14,7 @@ namespace {
 const char* kUsage =
     "usage:\n"
     "  floatsph run SCENE.yaml [--out DIR] [--set key.path=value ...] [--threads N] [--force] [--quiet]\n"
+    "               [--checkpoint-every SECONDS|wall:SECONDS] [--restart DIR]\n"
     "  floatsph check SCENE.yaml [--set key.path=value ...]\n"
     "  floatsph benchmark [--sizes 10000,40000,160000] [--threads 1,2] [--steps N]\n"
     "  floatsph benchmark --accuracy [--dps 0.02,0.01] [--threads N] [--reference FILE.csv]\n"
@@ -62,6 +64,14 @@ int main(int argc, char** argv) {
       o.force = true;
     } else if (a == "--quiet" && cmd == "run") {
       o.quiet = true;
+    } else if (a == "--checkpoint-every" && cmd == "run") {
+      const char* v = value("--checkpoint-every");
+      if (!v || !floatsph::parse_checkpoint_every(v, o))
+        return usage_error("--checkpoint-every needs SECONDS (simulated) or wall:SECONDS, positive");
+    } else if (a == "--restart" && cmd == "run") {
+      const char* v = value("--restart");
+      if (!v) return usage_error("--restart needs the folder of a checkpointed run");
+      o.restart_dir = v;
     } else if (!a.empty() && a[0] == '-') {
       return usage_error("unknown option '" + a + "' for " + cmd);
     } else if (o.scene_file.empty()) {

@@ -75,6 +75,8 @@ class RigidBodyCoupling final : public BodyCoupling<Dim> {
   int body_count() const override { return static_cast<int>(names_.size()); }
   int mooring_count() const override { return static_cast<int>(mooring_names_.size()); }
   double body_seconds() const override { return seconds_; }
+  void save_state(BinaryWriter& out) const override;
+  void restore_state(BinaryReader& in) override;
 
   // The fluid wrench on body b over the last fluid step, by the scene's
   // method, and by each method (both are reduced every step; it is cheap).

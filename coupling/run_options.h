@@ -14,6 +14,11 @@ struct RunOptions {
   int threads = 0;                     // --threads (0: OpenMP default)
   bool force = false;                  // --force: overwrite a non-empty output folder
   bool quiet = false;                  // --quiet: no progress output
+  // --checkpoint-every SECONDS (simulated) or wall:SECONDS: a checkpoint in
+  // OUT/checkpoint/ that often (0: none; SIGINT/SIGTERM always write one).
+  double checkpoint_every = 0;
+  double checkpoint_every_wall = 0;
+  std::filesystem::path restart_dir;  // --restart DIR: continue that run's checkpoint
 };
 
 }  // namespace floatsph

@@ -62,6 +62,41 @@ void RunOutput::write_summary(const JsonObject& summary) const {
   summary.write(dir_ / "summary.json");
 }
 
+void RunOutput::save_state(BinaryWriter& out) const {
+  for (const CsvSeries* c : {&probes_, &bodies_, &moorings_}) {
+    out.put<std::uint64_t>(c->row_count());
+    out.put_string(c->text());
+  }
+  out.put<std::int32_t>(snapshots_);
+  const std::vector<PvdEntry> none;
+  const std::vector<PvdEntry>& entries = pvd_ ? pvd_->entries() : none;
+  out.put<std::uint64_t>(entries.size());
+  for (const PvdEntry& e : entries) {
+    out.put(e.time);
+    out.put_string(e.file);
+  }
+}
+
+void RunOutput::restore_state(BinaryReader& in) {
+  for (CsvSeries* c : {&probes_, &bodies_, &moorings_}) {
+    const auto rows = static_cast<std::size_t>(in.get<std::uint64_t>());
+    try {
+      c->restore(in.get_string(), rows);
+    } catch (const std::invalid_argument&) {
+      throw BinaryFormatError("a saved table has other columns than this scene's");
+    }
+  }
+  snapshots_ = in.get<std::int32_t>();
+  const std::uint64_t count = in.get<std::uint64_t>();
+  if (count > in.remaining() / sizeof(double)) throw BinaryFormatError("truncated data");
+  std::vector<PvdEntry> entries(count);
+  for (PvdEntry& e : entries) {
+    e.time = in.get<double>();
+    e.file = in.get_string();
+  }
+  if (pvd_) pvd_->restore(std::move(entries));
+}
+
 template void RunOutput::snapshot<2>(double, const ParticleSet<2>&);
 template void RunOutput::snapshot<3>(double, const ParticleSet<3>&);
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sph/io/binary_stream.h"
 #include "sph/io/csv_series.h"
 #include "sph/io/json_writer.h"
 #include "sph/io/pvd_writer.h"
@@ -31,6 +32,12 @@ class RunOutput {
   // Rewrites the time-series files whole.
   void flush() const;
   void write_summary(const JsonObject& summary) const;
+
+  // Checkpoint: the rows of the three tables as written (their exact text),
+  // the snapshot count and the .pvd entries, so that a restart continues
+  // every file exactly where the checkpoint left it.
+  void save_state(BinaryWriter& out) const;
+  void restore_state(BinaryReader& in);
 
   static const std::vector<std::string>& body_columns();
   static const std::vector<std::string>& mooring_columns();

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -10,7 +11,9 @@
 #include "configs/scene_loader.h"
 #include "configs/scene_writer.h"
 #include "coupling/body_coupling_factory.h"
+#include "coupling/checkpoint.h"
 #include "coupling/progress_reporter.h"
+#include "coupling/stop_signal.h"
 
 namespace floatsph {
 
@@ -35,6 +38,25 @@ VtuOptions vtu_options_from(const OutputConfig& o) {
   v.normal = has("normal");
   return v;
 }
+
+// The OpenMP thread count of the calling thread for the span of a run,
+// and the caller's own count back afterwards: a run must not change the
+// process's parallel regions outside it.
+class ThreadCountScope {
+ public:
+  explicit ThreadCountScope(int threads) : saved_(omp_get_max_threads()), active_(threads > 0) {
+    if (active_) omp_set_num_threads(threads);
+  }
+  ~ThreadCountScope() {
+    if (active_) omp_set_num_threads(saved_);
+  }
+  ThreadCountScope(const ThreadCountScope&) = delete;
+  ThreadCountScope& operator=(const ThreadCountScope&) = delete;
+
+ private:
+  int saved_;
+  bool active_;
+};
 
 std::vector<std::string> probe_names(const SceneConfig& s) {
   std::vector<std::string> n;
@@ -61,6 +83,9 @@ Simulation<Dim>::Simulation(const SceneConfig& scene, const RunOptions& options)
     throw ConfigError(scene_.source_file, scene_.fluid.blocks_line, "fluid.blocks",
                       "no fluid particles: the blocks hold no lattice node");
   threads_ = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+  scene_json_ = scene_to_json(scene_);
+  schedule_.next_probe = scene_.time.probe_interval;
+  schedule_.next_output = scene_.time.output_interval;
 }
 
 template <int Dim>
@@ -111,13 +136,13 @@ JsonObject Simulation<Dim>::summary(const RunResult& r, const std::string& statu
       .set("h", o.h)
       .set("sound_speed", o.c0)
       .set("timings", timings)
-      .set("scene", RawJson{scene_to_json(scene_)});
+      .set("scene", RawJson{scene_json_});
   return s;
 }
 
 template <int Dim>
 RunResult Simulation<Dim>::run() {
-  if (options_.threads > 0) omp_set_num_threads(options_.threads);
+  const ThreadCountScope thread_count(options_.threads);
   output_ = std::make_unique<RunOutput>(options_.out_dir, probe_names(scene_), bodies_ != nullptr,
                                         bodies_ && bodies_->mooring_count() > 0,
                                         scene_.output.particles,
@@ -126,11 +151,25 @@ RunResult Simulation<Dim>::run() {
   const auto& tc = scene_.time;
   const double wall0 = omp_get_wtime();
   const std::size_t n = solver_->particles().size();
+  const long steps0 = solver_->steps();
   ProgressReporter progress(tc.end, options_.quiet);
-  Real next_probe = tc.probe_interval, next_output = tc.output_interval;
-  record(0.0);
-  output_->snapshot<Dim>(0.0, solver_->particles());
+  Real& next_probe = schedule_.next_probe;
+  Real& next_output = schedule_.next_output;
+  if (restored_) {
+    // The rows and snapshots up to the checkpoint, as they were written.
+    BinaryReader in(restored_output_);
+    output_->restore_state(in);
+  } else {
+    record(0.0);
+    output_->snapshot<Dim>(0.0, solver_->particles());
+  }
   output_->flush();
+  // Checkpoints: at the first step end at or after each multiple of
+  // checkpoint_every (simulated), or checkpoint_every_wall after the last.
+  const double every = options_.checkpoint_every, every_wall = options_.checkpoint_every_wall;
+  Real next_checkpoint = every > 0 ? (std::floor(solver_->time() / every + 1e-9) + 1.0) * every : 0.0;
+  double last_checkpoint_wall = wall0;
+  int stopped_by = 0;
   std::string fault;
   while (solver_->time() < tc.end * (1.0 - 1e-12)) {
     const Real cap = std::min(tc.end - solver_->time(), tc.dt_max > 0 ? tc.dt_max : 1e30);
@@ -174,14 +213,36 @@ RunResult Simulation<Dim>::run() {
       output_->flush();
       while (next_output <= t + 1e-12) next_output += tc.output_interval;
     }
-    const double wall = omp_get_wtime() - wall0;
-    progress.update(t, solver_->steps(), dt, wall > 0 ? n * solver_->steps() / wall : 0.0);
+    const double now = omp_get_wtime();
+    if ((stopped_by = stop_signal()) != 0) break;
+    if (!last && ((every > 0 && t >= next_checkpoint - 1e-12) ||
+                  (every_wall > 0 && now - last_checkpoint_wall >= every_wall))) {
+      write_checkpoint();
+      last_checkpoint_wall = now;
+      while (every > 0 && next_checkpoint <= t + 1e-12) next_checkpoint += every;
+    }
+    const double wall = now - wall0;
+    const long done = solver_->steps() - steps0;
+    progress.update(t, solver_->steps(), dt, wall > 0 ? n * done / wall : 0.0);
   }
   progress.finish();
   r.steps = solver_->steps();
   r.sim_time = solver_->time();
   r.wall_seconds = omp_get_wtime() - wall0;
-  r.particle_steps_per_second = r.wall_seconds > 0 ? n * r.steps / r.wall_seconds : 0.0;
+  r.particle_steps_per_second =
+      r.wall_seconds > 0 ? n * (r.steps - steps0) / r.wall_seconds : 0.0;
+  if (stopped_by != 0) {
+    // Between two steps: the rows and snapshots so far are written below.
+    write_checkpoint();
+    r.exit_code = 128 + stopped_by;
+    char m[512];
+    std::snprintf(m, sizeof m,
+                  "stopped by %s at t = %.6g s (step %ld); checkpoint written to %s: continue with "
+                  "floatsph run SCENE.yaml --restart %s",
+                  stopped_by == SIGINT ? "SIGINT" : stopped_by == SIGTERM ? "SIGTERM" : "a signal",
+                  r.sim_time, r.steps, checkpoint_file(options_.out_dir).c_str(), options_.out_dir.c_str());
+    r.message = m;
+  }
   if (!fault.empty()) {
     r.exit_code = 1;
     r.message = fault;
@@ -189,7 +250,8 @@ RunResult Simulation<Dim>::run() {
     output_->snapshot<Dim>(solver_->time(), solver_->particles());
   }
   output_->flush();
-  output_->write_summary(summary(r, fault.empty() ? "ok" : "error"));
+  output_->write_summary(
+      summary(r, !fault.empty() ? "error" : stopped_by != 0 ? "interrupted" : "ok"));
   return r;
 }
 
@@ -204,11 +266,14 @@ bool non_empty_dir(const fs::path& p) {
 }
 
 template <int Dim>
-int run_dim(const SceneConfig& scene, RunOptions options) {
+int run_dim(const SceneConfig& scene, RunOptions options, const fs::path& checkpoint) {
   // Build everything first: a scene that fails here (no fluid node, a bad
   // body) must leave an existing output folder as it was, even with --force.
   Simulation<Dim> sim(scene, options);
-  if (options.force && fs::exists(options.out_dir)) fs::remove_all(options.out_dir);
+  if (!checkpoint.empty())
+    sim.restore(checkpoint);
+  else if (options.force && fs::exists(options.out_dir))
+    fs::remove_all(options.out_dir);
   const auto& ps = sim.solver().particles();
   if (!options.quiet)
     std::fprintf(stderr, "floatsph: %s, %dD, %zu fluid + %zu wall + %zu body particles, dp = %g m, h = %g m, c0 = %g m/s -> %s\n",
@@ -221,7 +286,8 @@ int run_dim(const SceneConfig& scene, RunOptions options) {
   if (r.exit_code != 0) std::fprintf(stderr, "floatsph: %s\n", r.message.c_str());
   const auto& tm = sim.solver().timings();
   const double total = tm.neighbor_search + tm.forces + tm.update + tm.boundary_motion;
-  std::printf("%s: %s\n", scene.name.c_str(), r.exit_code == 0 ? "finished" : "FAILED");
+  std::printf("%s: %s\n", scene.name.c_str(),
+              r.exit_code == 0 ? "finished" : r.exit_code > 128 ? "interrupted" : "FAILED");
   if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
   std::printf("  simulated %.6g s in %ld steps, %.2f s wall, %.3g particle-steps/s on %d threads\n",
               r.sim_time, r.steps, r.wall_seconds, r.particle_steps_per_second,
@@ -277,6 +343,22 @@ int run_scene(const RunOptions& options_in) {
     std::fprintf(stderr, "floatsph: %s\n", e.what());
     return 2;
   }
+  fs::path checkpoint;
+  if (!options.restart_dir.empty()) {
+    // The restarted run continues in the folder of the checkpointed one.
+    if (!options.out_dir.empty()) {
+      std::fprintf(stderr, "floatsph: --restart continues in the folder of the checkpointed run; drop --out\n");
+      return 2;
+    }
+    try {
+      const CheckpointLocation loc = locate_checkpoint(options.restart_dir);
+      options.out_dir = loc.out_dir;
+      checkpoint = loc.file;
+    } catch (const CheckpointError& e) {
+      std::fprintf(stderr, "floatsph: %s\n", e.what());
+      return 2;
+    }
+  }
   if (options.out_dir.empty()) options.out_dir = fs::path("out") / scene.name;
   {
     std::error_code ec;
@@ -286,7 +368,7 @@ int run_scene(const RunOptions& options_in) {
       return 2;
     }
   }
-  if (non_empty_dir(options.out_dir) && !options.force) {
+  if (checkpoint.empty() && non_empty_dir(options.out_dir) && !options.force) {
     std::fprintf(stderr, "floatsph: the output folder %s exists and is not empty; use --force to overwrite it\n",
                  options.out_dir.c_str());
     return 2;
@@ -297,8 +379,13 @@ int run_scene(const RunOptions& options_in) {
       std::fprintf(stderr, "floatsph: %s\n", problem.c_str());
       return 2;
     }
-    return scene.dimension == 2 ? run_dim<2>(scene, options) : run_dim<3>(scene, options);
+    install_stop_handlers();
+    return scene.dimension == 2 ? run_dim<2>(scene, options, checkpoint)
+                                : run_dim<3>(scene, options, checkpoint);
   } catch (const ConfigError& e) {
+    std::fprintf(stderr, "floatsph: %s\n", e.what());
+    return 2;
+  } catch (const CheckpointError& e) {
     std::fprintf(stderr, "floatsph: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -15,7 +15,9 @@
 namespace floatsph {
 
 struct RunResult {
-  int exit_code = 0;  // 0 ok, 1 the run failed (unstable), 2 bad input
+  // 0 ok, 1 the run failed (unstable), 2 bad input, 128 + N stopped by
+  // signal N (130 SIGINT, 143 SIGTERM) after writing a checkpoint.
+  int exit_code = 0;
   std::string message;
   long steps = 0;
   double sim_time = 0.0;
@@ -34,6 +36,13 @@ class Simulation {
   // goes unstable (exit code 1, message says when and where).
   RunResult run();
 
+  // Before run(): continue from a checkpoint file of this scene (particles,
+  // bodies, the rows written so far and the output schedule); run() then
+  // goes on from the checkpoint's time. Throws CheckpointError.
+  void restore(const std::filesystem::path& checkpoint);
+  // The resolved scene a checkpoint must match (scene_to_json).
+  const std::string& scene_json() const { return scene_json_; }
+
   FluidSolver<Dim>& solver() { return *solver_; }
   std::size_t count(ParticleKind k) const { return solver_->particles().count(k); }
   // Memory estimate of the particle data, bytes.
@@ -42,6 +51,13 @@ class Simulation {
  private:
   void record(Real t);
   JsonObject summary(const RunResult& r, const std::string& status) const;
+  // OUT/checkpoint/state.bin from the state between two steps.
+  void write_checkpoint() const;
+
+  // When the next probe row and snapshot are due (part of the checkpoint).
+  struct Schedule {
+    Real next_probe = 0.0, next_output = 0.0;
+  };
 
   SceneConfig scene_;
   RunOptions options_;
@@ -50,6 +66,10 @@ class Simulation {
   std::unique_ptr<BodyCoupling<Dim>> bodies_;
   std::unique_ptr<RunOutput> output_;
   int threads_ = 1;
+  Schedule schedule_;
+  std::string scene_json_;
+  bool restored_ = false;
+  std::string restored_output_;  // RunOutput's saved state, applied in run()
 };
 
 // Entry points of the command-line program; each returns the exit code.

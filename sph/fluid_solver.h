@@ -10,6 +10,7 @@
 #include "sph/derivatives.h"
 #include "sph/force_model.h"
 #include "sph/integrator.h"
+#include "sph/io/binary_stream.h"
 #include "sph/neighbor_grid.h"
 #include "sph/particle_set.h"
 #include "sph/scheme_options.h"
@@ -63,6 +64,16 @@ class FluidSolver {
 
   // Rebuilds the grid on the current positions (for probes after a step).
   void rebuild_grid();
+
+  // Checkpoint between steps: every particle field in the current (sorted)
+  // order, the time, the step count (it drives re-sorting and the Shepard
+  // filter) and the last dt. Nothing else carries over from one step to the
+  // next: the integrator saves its state at the start of each step, and the
+  // grid and derivatives are rebuilt by the step's first evaluation.
+  void save_state(BinaryWriter& out) const;
+  // Throws BinaryFormatError when the saved particles do not match this
+  // scene's (count or fields).
+  void restore_state(BinaryReader& in);
 
  private:
   void evaluate(Real t);

@@ -141,11 +141,7 @@ std::size_t remove_fluid_near_boundary(ParticleSet<Dim>& ps, Real clearance) {
   }
   const std::size_t removed = ps.size() - keep.size();
   if (removed == 0) return 0;
-  ParticleSet<Dim> out;
-  for (int i : keep)
-    out.add(ps.position[i], ps.velocity[i], ps.density[i], ps.mass[i], ps.kind[i], ps.body[i],
-            ps.boundary_normal[i]);
-  ps = std::move(out);
+  ps.keep(keep);
   return removed;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <numeric>
+#include <type_traits>
 #include <vector>
 
 #include "sph/real.h"
@@ -16,6 +17,10 @@ inline bool is_boundary(ParticleKind k) { return k != ParticleKind::Fluid; }
 // One array per field. The order of particles changes when the set is
 // re-sorted by cell for cache locality; `id` keeps each particle's original
 // index so that body shells and outputs can find their particles again.
+//
+// for_each_field() is the one list of the per-particle fields: add, keep
+// (erase), permute and the checkpoint all go through it, so a new field
+// needs one line there and nothing else.
 template <int Dim>
 struct ParticleSet {
   std::vector<Vec<Dim>> position;
@@ -31,24 +36,34 @@ struct ParticleSet {
   std::vector<Vec<Dim>> boundary_acceleration;  // a_w (Adami); zero for fixed walls
   std::vector<Vec<Dim>> boundary_normal;        // outward normal of the solid (unit or 0)
 
-  // Inverse of `id`: index_of_id[id[i]] == i.
+  // Inverse of `id`: index_of_id[id[i]] == i. Derived from `id`, so not a field.
   std::vector<int> index_of_id;
+
+  // Calls f(name, field) for every per-particle field, in a fixed order.
+  template <class F>
+  void for_each_field(F&& f) {
+    visit_fields(*this, f);
+  }
+  template <class F>
+  void for_each_field(F&& f) const {
+    visit_fields(*this, f);
+  }
 
   std::size_t size() const { return position.size(); }
 
   void add(const Vec<Dim>& x, const Vec<Dim>& v, Real rho, Real m, ParticleKind k, int body_id = -1,
            const Vec<Dim>& normal = Vec<Dim>::Zero()) {
-    id.push_back(static_cast<int>(position.size()));
-    index_of_id.push_back(static_cast<int>(position.size()));
-    position.push_back(x);
-    velocity.push_back(v);
-    density.push_back(rho);
-    pressure.push_back(0.0);
-    mass.push_back(m);
-    kind.push_back(k);
-    body.push_back(body_id);
-    boundary_acceleration.push_back(Vec<Dim>::Zero());
-    boundary_normal.push_back(normal);
+    const int n = static_cast<int>(size());
+    for_each_field([](const char*, auto& field) { field.push_back(zero_of(field)); });
+    position.back() = x;
+    velocity.back() = v;
+    density.back() = rho;
+    mass.back() = m;
+    kind.back() = k;
+    body.back() = body_id;
+    id.back() = n;
+    boundary_normal.back() = normal;
+    index_of_id.push_back(n);
   }
 
   std::size_t count(ParticleKind k) const {
@@ -59,24 +74,55 @@ struct ParticleSet {
 
   // Reorder every field so that new[i] = old[order[i]].
   void permute(const std::vector<int>& order) {
-    permute_field(position, order);
-    permute_field(velocity, order);
-    permute_field(density, order);
-    permute_field(pressure, order);
-    permute_field(mass, order);
-    permute_field(kind, order);
-    permute_field(body, order);
-    permute_field(id, order);
-    permute_field(boundary_acceleration, order);
-    permute_field(boundary_normal, order);
+    for_each_field([&](const char*, auto& field) { select_field(field, order); });
+    rebuild_index_of_id();
+  }
+
+  // Keeps only the particles at the indices `kept` (in that order), every
+  // field as it is, and numbers them afresh: id = 0, 1, ... (for building a
+  // scene, before any id has been handed out).
+  void keep(const std::vector<int>& kept) {
+    for_each_field([&](const char*, auto& field) { select_field(field, kept); });
+    std::iota(id.begin(), id.end(), 0);
+    rebuild_index_of_id();
+  }
+
+  // Recomputes index_of_id from id (after a permute or a checkpoint load).
+  void rebuild_index_of_id() {
+    index_of_id.assign(id.size(), 0);
     for (std::size_t i = 0; i < id.size(); ++i) index_of_id[id[i]] = static_cast<int>(i);
   }
 
   template <class T>
-  static void permute_field(std::vector<T>& field, const std::vector<int>& order) {
-    std::vector<T> out(field.size());
+  static void select_field(std::vector<T>& field, const std::vector<int>& order) {
+    std::vector<T> out(order.size());
     for (std::size_t i = 0; i < order.size(); ++i) out[i] = field[order[i]];
     field.swap(out);
+  }
+
+ private:
+  template <class Self, class F>
+  static void visit_fields(Self& s, F& f) {
+    f("position", s.position);
+    f("velocity", s.velocity);
+    f("density", s.density);
+    f("pressure", s.pressure);
+    f("mass", s.mass);
+    f("kind", s.kind);
+    f("body", s.body);
+    f("id", s.id);
+    f("boundary_acceleration", s.boundary_acceleration);
+    f("boundary_normal", s.boundary_normal);
+  }
+
+  // The value a new particle's field starts from: zero (Eigen's default
+  // constructor leaves vectors uninitialised).
+  template <class T>
+  static T zero_of(const std::vector<T>&) {
+    if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>)
+      return T{};
+    else
+      return T::Zero();
   }
 };
 

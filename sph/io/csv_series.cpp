@@ -77,6 +77,13 @@ void CsvSeries::clear() {
   rows_ = 0;
 }
 
+void CsvSeries::restore(std::string text, std::size_t rows) {
+  if (text.compare(0, header_size_, text_, 0, header_size_) != 0)
+    throw std::invalid_argument("CsvSeries: the saved table has another header");
+  text_ = std::move(text);
+  rows_ = rows;
+}
+
 void CsvSeries::flush(const std::filesystem::path& path) const {
   write_file_atomically(path, text_);
 }

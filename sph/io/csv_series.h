@@ -45,6 +45,10 @@ class CsvSeries {
   // The whole file: header line and one line per row, each ending in '\n'.
   std::string_view text() const { return text_; }
 
+  // Replaces the rows by those of a text() saved earlier (a checkpoint);
+  // throws std::invalid_argument when its header is not this table's.
+  void restore(std::string text, std::size_t rows);
+
   // Rewrites `path` with text() via write_file_atomically.
   void flush(const std::filesystem::path& path) const;
 

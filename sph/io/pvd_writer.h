@@ -25,6 +25,9 @@ class PvdCollection {
   // The .pvd file's text; entries in the order they were added.
   std::string to_string() const;
 
+  // Replaces the entries (a checkpoint's) without writing the file.
+  void restore(std::vector<PvdEntry> entries) { entries_ = std::move(entries); }
+
   // Rewrites the .pvd file atomically (add does this already).
   void write() const;
 

@@ -1,0 +1,51 @@
+// FluidSolver's checkpoint: save_state / restore_state (see fluid_solver.h).
+#include <string>
+
+#include "sph/fluid_solver.h"
+
+namespace floatsph {
+
+template <int Dim>
+void FluidSolver<Dim>::save_state(BinaryWriter& out) const {
+  out.put<std::int32_t>(Dim);
+  out.put(t_);
+  out.put(last_dt_);
+  out.put<std::int64_t>(steps_);
+  out.put<std::uint64_t>(ps_.size());
+  ps_.for_each_field([&](const char* name, const auto& field) {
+    out.put_string(name);
+    out.put_vector(field);
+  });
+}
+
+template <int Dim>
+void FluidSolver<Dim>::restore_state(BinaryReader& in) {
+  if (in.get<std::int32_t>() != Dim) throw BinaryFormatError("the particles are of another dimension");
+  const Real t = in.get<Real>(), last_dt = in.get<Real>();
+  const long steps = static_cast<long>(in.get<std::int64_t>());
+  const std::uint64_t n = in.get<std::uint64_t>();
+  if (n != ps_.size())
+    throw BinaryFormatError("it holds " + std::to_string(n) + " particles, the scene builds " +
+                            std::to_string(ps_.size()));
+  ParticleSet<Dim> loaded;
+  loaded.for_each_field([&](const char* name, auto& field) {
+    const std::string saved = in.get_string();
+    if (saved != name)
+      throw BinaryFormatError("particle field '" + saved + "' where '" + name + "' was expected");
+    in.get_vector(field);
+    if (field.size() != n) throw BinaryFormatError(std::string("particle field '") + name + "' has the wrong length");
+  });
+  for (int i : loaded.id)
+    if (i < 0 || static_cast<std::uint64_t>(i) >= n) throw BinaryFormatError("a particle id is out of range");
+  loaded.rebuild_index_of_id();
+  ps_ = std::move(loaded);
+  t_ = t, last_dt_ = last_dt, steps_ = steps;
+  rebuild_grid();
+}
+
+template void FluidSolver<2>::save_state(BinaryWriter&) const;
+template void FluidSolver<3>::save_state(BinaryWriter&) const;
+template void FluidSolver<2>::restore_state(BinaryReader&);
+template void FluidSolver<3>::restore_state(BinaryReader&);
+
+}  // namespace floatsph
