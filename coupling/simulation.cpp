@@ -157,8 +157,15 @@ RunResult Simulation<Dim>::run() {
   Real& next_output = schedule_.next_output;
   if (restored_) {
     // The rows and snapshots up to the checkpoint, as they were written.
-    BinaryReader in(restored_output_);
-    output_->restore_state(in);
+    try {
+      BinaryReader in(restored_output_);
+      in.get(next_probe);
+      in.get(next_output);
+      output_->restore_state(in);
+      if (!in.at_end()) throw BinaryFormatError("trailing bytes after the outputs");
+    } catch (const BinaryFormatError& e) {
+      throw CheckpointError("damaged checkpoint (" + std::string(e.what()) + ")");
+    }
   } else {
     record(0.0);
     output_->snapshot<Dim>(0.0, solver_->particles());
