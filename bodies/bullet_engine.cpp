@@ -319,14 +319,92 @@ btTransform get_bt_transform(BinaryReader& in) {
   return btTransform(basis, origin);
 }
 
+void put_point(BinaryWriter& out, const btManifoldPoint& p) {
+  for (const btVector3* v : {&p.m_localPointA, &p.m_localPointB, &p.m_positionWorldOnB,
+                             &p.m_positionWorldOnA, &p.m_normalWorldOnB, &p.m_lateralFrictionDir1,
+                             &p.m_lateralFrictionDir2})
+    put_bt(out, *v);
+  for (btScalar x : {p.m_distance1, p.m_combinedFriction, p.m_combinedRollingFriction,
+                     p.m_combinedSpinningFriction, p.m_combinedRestitution, p.m_appliedImpulse,
+                     p.m_prevRHS, p.m_appliedImpulseLateral1, p.m_appliedImpulseLateral2,
+                     p.m_contactMotion1, p.m_contactMotion2, p.m_contactCFM, p.m_contactERP,
+                     p.m_frictionCFM})
+    out.put(x);
+  for (int i : {p.m_partId0, p.m_partId1, p.m_index0, p.m_index1, p.m_contactPointFlags, p.m_lifeTime})
+    out.put<std::int32_t>(i);
+}
+
+btManifoldPoint get_point(BinaryReader& in) {
+  btManifoldPoint p;
+  for (btVector3* v : {&p.m_localPointA, &p.m_localPointB, &p.m_positionWorldOnB,
+                       &p.m_positionWorldOnA, &p.m_normalWorldOnB, &p.m_lateralFrictionDir1,
+                       &p.m_lateralFrictionDir2})
+    *v = get_bt_vector(in);
+  for (btScalar* x : {&p.m_distance1, &p.m_combinedFriction, &p.m_combinedRollingFriction,
+                      &p.m_combinedSpinningFriction, &p.m_combinedRestitution, &p.m_appliedImpulse,
+                      &p.m_prevRHS, &p.m_appliedImpulseLateral1, &p.m_appliedImpulseLateral2,
+                      &p.m_contactMotion1, &p.m_contactMotion2, &p.m_contactCFM, &p.m_contactERP,
+                      &p.m_frictionCFM})
+    *x = in.get<btScalar>();
+  for (int* i : {&p.m_partId0, &p.m_partId1, &p.m_index0, &p.m_index1, &p.m_contactPointFlags, &p.m_lifeTime})
+    *i = in.get<std::int32_t>();
+  return p;
+}
+
+int object_index(const btCollisionWorld& w, const btCollisionObject* o) {
+  const btCollisionObjectArray& all = w.getCollisionObjectArray();
+  for (int i = 0; i < all.size(); ++i)
+    if (all[i] == o) return i;
+  return -1;
+}
+
+// The contact manifolds (their points with the impulses that warm-start the
+// next step's contact solver), each named by its two objects' indices.
+void save_manifolds(BinaryWriter& out, btCollisionWorld& w) {
+  btDispatcher& d = *w.getDispatcher();
+  out.put<std::int32_t>(d.getNumManifolds());
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold& pm = *d.getManifoldByIndexInternal(m);
+    out.put<std::int32_t>(object_index(w, pm.getBody0()));
+    out.put<std::int32_t>(object_index(w, pm.getBody1()));
+    out.put<std::int32_t>(pm.getNumContacts());
+    for (int k = 0; k < pm.getNumContacts(); ++k) put_point(out, pm.getContactPoint(k));
+  }
+}
+
+// Recreates the manifolds by one collision pass on the restored poses,
+// then puts the saved points into those of the same object pairs (in the
+// saved order; several manifolds of one pair, as of compound shapes, in
+// turn). A manifold the pass does not recreate is lost.
+void restore_manifolds(BinaryReader& in, btCollisionWorld& w) {
+  const int n = in.get<std::int32_t>();
+  w.performDiscreteCollisionDetection();
+  btDispatcher& d = *w.getDispatcher();
+  const btCollisionObjectArray& all = w.getCollisionObjectArray();
+  std::vector<char> used(static_cast<std::size_t>(d.getNumManifolds()), 0);
+  for (int m = 0; m < d.getNumManifolds(); ++m) d.getManifoldByIndexInternal(m)->clearManifold();
+  for (int s = 0; s < n; ++s) {
+    const int a = in.get<std::int32_t>(), b = in.get<std::int32_t>(), count = in.get<std::int32_t>();
+    if (a < 0 || b < 0 || a >= all.size() || b >= all.size() || count < 0 || count > MANIFOLD_CACHE_SIZE)
+      throw BinaryFormatError("a contact manifold names no object of this scene");
+    btPersistentManifold* target = nullptr;
+    for (int m = 0; m < d.getNumManifolds() && !target; ++m) {
+      btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+      if (!used[m] && pm->getBody0() == all[a] && pm->getBody1() == all[b]) target = pm, used[m] = 1;
+    }
+    for (int k = 0; k < count; ++k) {
+      const btManifoldPoint p = get_point(in);
+      if (target) target->addManifoldPoint(p);
+    }
+  }
+}
+
 }  // namespace
 
 // What a btRigidBody carries from one stepSimulation to the next without
 // contacts: its transforms, velocities and split-impulse velocities (forces
 // are cleared after each step; the inertia tensor follows from the pose).
-// Contact manifolds (their warm-start impulses) are not saved: a restart
-// rebuilds them, so a scene with contacts continues close to, but not
-// bit-identical with, the uninterrupted run (README "Checkpoint and restart").
+// The contact manifolds are saved too (restore_manifolds above).
 void BulletEngine::save_state(BinaryWriter& out) const {
   const Impl& m = *impl_;
   out.put(m.time);
@@ -348,6 +426,7 @@ void BulletEngine::save_state(BinaryWriter& out) const {
   }
   out.put<std::uint64_t>(m.hinges.size());
   for (const Impl::Hinge& h : m.hinges) out.put(h.spring.tracked_angle());
+  save_manifolds(out, *m.world);
 }
 
 void BulletEngine::restore_state(BinaryReader& in) {
@@ -375,7 +454,7 @@ void BulletEngine::restore_state(BinaryReader& in) {
     throw BinaryFormatError("the Bullet engine holds another number of hinges");
   for (Impl::Hinge& h : m.hinges) h.spring.set_tracked_angle(in.get<Real>());
   m.time = time;
-  m.world->updateAabbs();
+  restore_manifolds(in, *m.world);
 }
 
 Real BulletEngine::hinge_angle(int hinge) const {

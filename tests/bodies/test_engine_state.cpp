@@ -1,7 +1,8 @@
 // BodyEngine::save_state / restore_state: an engine restored into a fresh
-// one built the same way continues exactly as the original (bit for bit)
-// without contacts; with contacts BulletEngine's contact manifolds (their
-// warm-start impulses) are not restored, and the difference is measured.
+// one built the same way continues exactly as the original, bit for bit,
+// also in contact: BulletEngine saves its contact manifolds (the impulses
+// that warm-start the contact solver). Without them the sliding box below
+// ended 4.2e-5 m (5.7e-4 of its motion) and 2.2e-3 rad away.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,7 +92,7 @@ TEST(EngineState, AnalyticRestoresBitIdentically) { expect_bit_identical(Kind::A
 
 TEST(EngineState, BulletWithoutContactsRestoresBitIdentically) { expect_bit_identical(Kind::Bullet); }
 
-TEST(EngineState, BulletWithContactsRestoresAllButTheContactCache) {
+TEST(EngineState, BulletInContactRestoresBitIdentically) {
   // A box thrown onto a floor: it bounces, slides and tips. The checkpoint
   // is taken while it slides on the floor.
   auto make = [] {
@@ -125,8 +126,12 @@ TEST(EngineState, BulletWithContactsRestoresAllButTheContactCache) {
               "(%.3g of the motion), orientation by %.3g rad\n",
               moved, dx, dx / moved, dq);
   ASSERT_GT(moved, 0.05);
-  EXPECT_LT(dx, 1e-9 * moved);
-  EXPECT_LT(dq, 1e-9);
+  EXPECT_EQ(dx, 0.0);
+  EXPECT_EQ(dq, 0.0);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(s.position[i], q.position[i]);
+    EXPECT_EQ(s.angular_velocity[i], q.angular_velocity[i]);
+  }
 }
 
 }  // namespace

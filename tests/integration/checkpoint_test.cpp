@@ -81,12 +81,20 @@ void check_restart_is_bit_identical(const std::string& scene_name,
       expect_same_file(whole / snapshot(k), restarted / snapshot(k));
     }
   }
-  // The body moved: the comparison is not one of resting states.
+  // The bodies moved (heave z, 2D too): the comparison is not one of resting states.
   const Csv bodies = read_csv(whole / "bodies.csv");
-  const int y = bodies.column(scene_name.find("3d") != std::string::npos ? "z" : "y");
-  double lo = 1e30, hi = -1e30;
-  for (const auto& row : bodies.rows) lo = std::min(lo, row[y]), hi = std::max(hi, row[y]);
-  EXPECT_GT(hi - lo, 1e-4) << "the body hardly moved";
+  const int z = bodies.column("z");
+  ASSERT_GT(bodies.rows.size(), 10u);
+  std::size_t per_time = 0;  // rows of one time: one per body
+  while (per_time < bodies.rows.size() && bodies.rows[per_time][0] == bodies.rows[0][0]) ++per_time;
+  double heave = 0;
+  for (std::size_t b = 0; b < per_time; ++b) {
+    double lo = 1e30, hi = -1e30;
+    for (std::size_t i = b; i < bodies.rows.size(); i += per_time)
+      lo = std::min(lo, bodies.rows[i][z]), hi = std::max(hi, bodies.rows[i][z]);
+    heave = std::max(heave, hi - lo);
+  }
+  EXPECT_GT(heave, 1e-4) << "no body moved";
 }
 
 TEST(Checkpoint, RestartIn2DWithMooringsIsBitIdentical) {
