@@ -109,6 +109,34 @@ TEST(Checkpoint, RestartIn3DWithABodyIsBitIdentical) {
                                  {"bodies.csv", "probes.csv"}, 3, 2);
 }
 
+TEST(Checkpoint, RestartDuringABodyBodyContactIsBitIdentical) {
+  // The two boxes touch from about t = 0.072 s to 0.085 s; the checkpoint at
+  // 0.075 s holds Bullet's contact manifolds with their impulses.
+  TempDir tmp;
+  const std::string scene = scene_file("two_bodies_collide_2d.yaml").string();
+  const std::vector<std::string> o = {"--set", "time.end=0.15", "--set", "fluid.dp=0.02",
+                                      "--set", "output.particles=false"};
+  const fs::path whole = tmp / "whole", restarted = tmp / "restarted";
+  CommandResult r = run_floatsph(
+      args({"run", scene, "--out", whole.string(), "--quiet", "--checkpoint-every", "0.075"}, o),
+      tmp.path(), "OMP_NUM_THREADS=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  fs::copy(whole, restarted, fs::copy_options::recursive);
+  fs::remove(restarted / "bodies.csv");
+  fs::remove(restarted / "probes.csv");
+  r = run_floatsph(args({"run", scene, "--restart", restarted.string(), "--quiet"}, o), tmp.path(),
+                   "OMP_NUM_THREADS=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_file(whole / "bodies.csv", restarted / "bodies.csv");
+  expect_same_file(whole / "probes.csv", restarted / "probes.csv");
+  // They did collide: the left box's vx went from +0.4 m/s to below zero.
+  const Csv bodies = read_csv(whole / "bodies.csv");
+  const int vx = bodies.column("vx");
+  ASSERT_GE(bodies.rows.size(), 4u);  // rows alternate: left, right
+  EXPECT_GT(bodies.rows.front()[vx], 0.3);
+  EXPECT_LT(bodies.rows[bodies.rows.size() - 2][vx], 0.0);
+}
+
 // Starts floatsph as a child process (stdout and stderr to files in dir).
 pid_t spawn_floatsph(const std::vector<std::string>& a, const fs::path& dir) {
   std::vector<std::string> all{FLOATSPH_BINARY};
