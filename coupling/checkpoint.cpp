@@ -30,7 +30,8 @@ CheckpointLocation locate_checkpoint(const fs::path& dir) {
     return {out.empty() ? fs::path(".") : out, dir / "state.bin"};
   }
   throw CheckpointError("--restart " + dir.string() + ": no checkpoint there (expected " +
-                        checkpoint_file(dir).string() + ", written by --checkpoint-every or on SIGINT/SIGTERM)");
+                        checkpoint_file(dir).string() +
+                        ", written by --checkpoint-every or on SIGINT/SIGTERM)");
 }
 
 void write_checkpoint_file(const fs::path& file, std::string_view scene_json, int dimension,
@@ -58,11 +59,13 @@ std::string read_checkpoint_file(const fs::path& file, std::string_view scene_js
     const std::uint32_t version = r.get<std::uint32_t>();
     if (version != kCheckpointFormatVersion)
       throw CheckpointError(where + "checkpoint format version " + std::to_string(version) +
-                            ", this floatsph reads version " + std::to_string(kCheckpointFormatVersion));
+                            ", this floatsph reads version " +
+                            std::to_string(kCheckpointFormatVersion));
     const int dim = r.get<std::int32_t>();
     const std::string saved_scene = r.get_string();
     if (dim != dimension || saved_scene != scene_json)
-      throw CheckpointError(where + "written for another scene: the scene file with its --set "
+      throw CheckpointError(where +
+                            "written for another scene: the scene file with its --set "
                             "overrides must resolve to the scene of the checkpointed run "
                             "(see that run's summary.json, key \"scene\")");
     std::string state = r.get_string();

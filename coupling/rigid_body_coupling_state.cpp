@@ -12,7 +12,8 @@ void put_wrenches(BinaryWriter& out, const std::vector<Wrench>& w) {
 }
 
 void get_wrenches(BinaryReader& in, std::vector<Wrench>& w) {
-  if (in.get<std::uint64_t>() != w.size()) throw BinaryFormatError("the scene holds another number of bodies");
+  if (in.get<std::uint64_t>() != w.size())
+    throw BinaryFormatError("the scene holds another number of bodies");
   for (Wrench& x : w) in.get(x.force), in.get(x.moment);
 }
 
@@ -41,7 +42,8 @@ void RigidBodyCoupling<Dim>::save_state(BinaryWriter& out) const {
 
 template <int Dim>
 void RigidBodyCoupling<Dim>::restore_state(BinaryReader& in) {
-  if (in.get<std::uint64_t>() != start_.size()) throw BinaryFormatError("the scene holds another number of bodies");
+  if (in.get<std::uint64_t>() != start_.size())
+    throw BinaryFormatError("the scene holds another number of bodies");
   for (BodyState& s : start_) {
     in.get(s.position);
     in.get(s.orientation);

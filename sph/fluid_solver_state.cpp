@@ -20,7 +20,8 @@ void FluidSolver<Dim>::save_state(BinaryWriter& out) const {
 
 template <int Dim>
 void FluidSolver<Dim>::restore_state(BinaryReader& in) {
-  if (in.get<std::int32_t>() != Dim) throw BinaryFormatError("the particles are of another dimension");
+  if (in.get<std::int32_t>() != Dim)
+    throw BinaryFormatError("the particles are of another dimension");
   const Real t = in.get<Real>(), last_dt = in.get<Real>();
   const long steps = static_cast<long>(in.get<std::int64_t>());
   const std::uint64_t n = in.get<std::uint64_t>();
@@ -33,10 +34,12 @@ void FluidSolver<Dim>::restore_state(BinaryReader& in) {
     if (saved != name)
       throw BinaryFormatError("particle field '" + saved + "' where '" + name + "' was expected");
     in.get_vector(field);
-    if (field.size() != n) throw BinaryFormatError(std::string("particle field '") + name + "' has the wrong length");
+    if (field.size() != n)
+      throw BinaryFormatError(std::string("particle field '") + name + "' has the wrong length");
   });
   for (int i : loaded.id)
-    if (i < 0 || static_cast<std::uint64_t>(i) >= n) throw BinaryFormatError("a particle id is out of range");
+    if (i < 0 || static_cast<std::uint64_t>(i) >= n)
+      throw BinaryFormatError("a particle id is out of range");
   loaded.rebuild_index_of_id();
   ps_ = std::move(loaded);
   t_ = t, last_dt_ = last_dt, steps_ = steps;

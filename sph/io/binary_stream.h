@@ -33,12 +33,14 @@ struct BinaryFormatError : std::runtime_error {
 class BinaryWriter {
  public:
   template <class T>
-  requires RawBytes<T> void put(const T& v) {
+  requires RawBytes<T>
+  void put(const T& v) {
     const auto* p = reinterpret_cast<const char*>(&v);
     bytes_.append(p, sizeof(T));
   }
   template <class T>
-  requires RawBytes<T> void put_vector(const std::vector<T>& v) {
+  requires RawBytes<T>
+  void put_vector(const std::vector<T>& v) {
     put<std::uint64_t>(v.size());
     if (!v.empty()) bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
@@ -63,9 +65,11 @@ class BinaryReader {
     return v;
   }
   template <class T>
-  requires RawBytes<T> void get(T& v) { v = get<T>(); }
+  requires RawBytes<T>
+  void get(T& v) { v = get<T>(); }
   template <class T>
-  requires RawBytes<T> void get_vector(std::vector<T>& v) {
+  requires RawBytes<T>
+  void get_vector(std::vector<T>& v) {
     const std::uint64_t n = get<std::uint64_t>();
     if (n > (bytes_.size() - pos_) / sizeof(T)) throw BinaryFormatError("truncated data");
     v.resize(n);

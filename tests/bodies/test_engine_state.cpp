@@ -88,9 +88,13 @@ void expect_bit_identical(Kind kind) {
   EXPECT_GT((whole->state(0).position - Vec3(0, 0, 0.3)).norm(), 1e-3);
 }
 
-TEST(EngineState, AnalyticRestoresBitIdentically) { expect_bit_identical(Kind::Analytic); }
+TEST(EngineState, AnalyticRestoresBitIdentically) {
+  expect_bit_identical(Kind::Analytic);
+}
 
-TEST(EngineState, BulletWithoutContactsRestoresBitIdentically) { expect_bit_identical(Kind::Bullet); }
+TEST(EngineState, BulletWithoutContactsRestoresBitIdentically) {
+  expect_bit_identical(Kind::Bullet);
+}
 
 TEST(EngineState, BulletInContactRestoresBitIdentically) {
   // A box thrown onto a floor: it bounces, slides and tips. The checkpoint
@@ -122,9 +126,10 @@ TEST(EngineState, BulletInContactRestoresBitIdentically) {
   const Real moved = (s.position - first->state(0).position).norm();
   const Real dx = (s.position - q.position).norm();
   const Real dq = s.orientation.angularDistance(q.orientation);
-  std::printf("contact restart: body moved %.4g m after the checkpoint; position differs by %.3g m "
-              "(%.3g of the motion), orientation by %.3g rad\n",
-              moved, dx, dx / moved, dq);
+  std::printf(
+      "contact restart: body moved %.4g m after the checkpoint; position differs by %.3g m "
+      "(%.3g of the motion), orientation by %.3g rad\n",
+      moved, dx, dx / moved, dq);
   ASSERT_GT(moved, 0.05);
   EXPECT_EQ(dx, 0.0);
   EXPECT_EQ(dq, 0.0);

@@ -38,7 +38,8 @@ output: {particles: false}
     EXPECT_GT(r.steps, 0);
   }
   EXPECT_EQ(read_table(out / "probes.csv").rows.size(), 2u);  // t = 0 and the end
-  EXPECT_EQ(omp_get_max_threads(), 2) << "Simulation::run changed the process's OpenMP thread count";
+  EXPECT_EQ(omp_get_max_threads(), 2)
+      << "Simulation::run changed the process's OpenMP thread count";
   omp_set_num_threads(before);
 }
 

@@ -25,10 +25,10 @@ extern char** environ;
 namespace floatsph::integration {
 namespace {
 
-const std::vector<std::string> kMoored2d = {"--set", "time.end=0.3", "--set", "fluid.dp=0.02",
-                                            "--set", "time.output_interval=0.1"};
-const std::vector<std::string> kFloating3d = {"--set", "time.end=0.08", "--set", "fluid.dp=0.05",
-                                              "--set", "time.output_interval=0.04"};
+const std::vector<std::string> kMoored2d = {
+    "--set", "time.end=0.3", "--set", "fluid.dp=0.02", "--set", "time.output_interval=0.1"};
+const std::vector<std::string> kFloating3d = {
+    "--set", "time.end=0.08", "--set", "fluid.dp=0.05", "--set", "time.output_interval=0.04"};
 
 std::vector<std::string> args(std::vector<std::string> a, const std::vector<std::string>& more) {
   a.insert(a.end(), more.begin(), more.end());
@@ -54,7 +54,8 @@ void check_restart_is_bit_identical(const std::string& scene_name,
   const std::string scene = scene_file(scene_name).string();
   const fs::path whole = tmp / "whole", restarted = tmp / "restarted";
   CommandResult r = run_floatsph(
-      args({"run", scene, "--out", whole.string(), "--quiet", "--checkpoint-every", every}, overrides),
+      args({"run", scene, "--out", whole.string(), "--quiet", "--checkpoint-every", every},
+           overrides),
       tmp.path(), "OMP_NUM_THREADS=1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(fs::exists(whole / "checkpoint" / "state.bin"));
@@ -76,7 +77,8 @@ void check_restart_is_bit_identical(const std::string& scene_name,
   expect_same_file(whole / "particles.pvd", restarted / "particles.pvd");
   for (int k = 0; k < snapshots; ++k) {
     if (k < first_after_checkpoint) {
-      EXPECT_FALSE(fs::exists(restarted / snapshot(k))) << "the restart began before the checkpoint";
+      EXPECT_FALSE(fs::exists(restarted / snapshot(k)))
+          << "the restart began before the checkpoint";
     } else {
       expect_same_file(whole / snapshot(k), restarted / snapshot(k));
     }
@@ -114,8 +116,8 @@ TEST(Checkpoint, RestartDuringABodyBodyContactIsBitIdentical) {
   // 0.075 s holds Bullet's contact manifolds with their impulses.
   TempDir tmp;
   const std::string scene = scene_file("two_bodies_collide_2d.yaml").string();
-  const std::vector<std::string> o = {"--set", "time.end=0.15", "--set", "fluid.dp=0.02",
-                                      "--set", "output.particles=false"};
+  const std::vector<std::string> o = {"--set",         "time.end=0.15", "--set",
+                                      "fluid.dp=0.02", "--set",         "output.particles=false"};
   const fs::path whole = tmp / "whole", restarted = tmp / "restarted";
   CommandResult r = run_floatsph(
       args({"run", scene, "--out", whole.string(), "--quiet", "--checkpoint-every", "0.075"}, o),
@@ -146,7 +148,8 @@ pid_t spawn_floatsph(const std::vector<std::string>& a, const fs::path& dir) {
   argv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  const std::string out = (dir / "spawned_stdout.txt").string(), err = (dir / "spawned_stderr.txt").string();
+  const std::string out = (dir / "spawned_stdout.txt").string(),
+                    err = (dir / "spawned_stderr.txt").string();
   posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   ::setenv("OMP_NUM_THREADS", "1", 1);
@@ -159,14 +162,16 @@ pid_t spawn_floatsph(const std::vector<std::string>& a, const fs::path& dir) {
 TEST(Checkpoint, SigtermWritesACheckpointAndTheRestartFinishesTheRun) {
   TempDir tmp;
   const std::string scene = scene_file("moored_box_2d.yaml").string();
-  const std::vector<std::string> o = {"--set", "time.end=0.3", "--set", "fluid.dp=0.02",
-                                      "--set", "time.output_interval=0.02", "--set",
-                                      "output.particles=false"};
+  const std::vector<std::string> o = {"--set", "time.end=0.3",
+                                      "--set", "fluid.dp=0.02",
+                                      "--set", "time.output_interval=0.02",
+                                      "--set", "output.particles=false"};
   const fs::path whole = tmp / "whole", stopped = tmp / "stopped";
   CommandResult r = run_floatsph(args({"run", scene, "--out", whole.string(), "--quiet"}, o),
                                  tmp.path(), "OMP_NUM_THREADS=1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const pid_t pid = spawn_floatsph(args({"run", scene, "--out", stopped.string(), "--quiet"}, o), tmp.path());
+  const pid_t pid =
+      spawn_floatsph(args({"run", scene, "--out", stopped.string(), "--quiet"}, o), tmp.path());
   ASSERT_GT(pid, 0);
   // Stepping has begun once probes.csv holds the rows of t = 0.02 s (it is
   // rewritten at every output time): 4 rows at 0.005 s intervals and more.
@@ -192,15 +197,16 @@ TEST(Checkpoint, SigtermWritesACheckpointAndTheRestartFinishesTheRun) {
   r = run_floatsph(args({"run", scene, "--restart", stopped.string(), "--quiet"}, o), tmp.path(),
                    "OMP_NUM_THREADS=1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* c : {"bodies.csv", "probes.csv", "moorings.csv"}) expect_same_file(whole / c, stopped / c);
+  for (const char* c : {"bodies.csv", "probes.csv", "moorings.csv"})
+    expect_same_file(whole / c, stopped / c);
   EXPECT_NE(read_text(stopped / "summary.json").find("\"ok\""), std::string::npos);
 }
 
 TEST(Checkpoint, RefusesACheckpointOfAnotherSceneOrFormatVersion) {
   TempDir tmp;
   const std::string scene = scene_file("moored_box_2d.yaml").string();
-  const std::vector<std::string> o = {"--set", "time.end=0.01", "--set", "fluid.dp=0.02",
-                                      "--set", "output.particles=false"};
+  const std::vector<std::string> o = {"--set",         "time.end=0.01", "--set",
+                                      "fluid.dp=0.02", "--set",         "output.particles=false"};
   const fs::path run = tmp / "run";
   CommandResult r = run_floatsph(
       args({"run", scene, "--out", run.string(), "--quiet", "--checkpoint-every", "0.005"}, o),
@@ -228,18 +234,23 @@ TEST(Checkpoint, RefusesACheckpointOfAnotherSceneOrFormatVersion) {
   write_text(file, bad);
   r = restart(scene, o);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("checkpoint format version 999, this floatsph reads version 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("checkpoint format version 999, this floatsph reads version 1"),
+            std::string::npos)
+      << r.err;
   // A damaged (truncated) file.
   write_text(file, good.substr(0, good.size() - 100));
   r = restart(scene, o);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("damaged checkpoint"), std::string::npos) << r.err;
   // A folder without a checkpoint, and --out beside --restart.
-  r = run_floatsph(args({"run", scene, "--restart", tmp.path().string(), "--quiet"}, o), tmp.path());
+  r = run_floatsph(args({"run", scene, "--restart", tmp.path().string(), "--quiet"}, o),
+                   tmp.path());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no checkpoint there"), std::string::npos) << r.err;
   write_text(file, good);
-  r = run_floatsph(args({"run", scene, "--restart", run.string(), "--out", (tmp / "x").string()}, o), tmp.path());
+  r = run_floatsph(
+      args({"run", scene, "--restart", run.string(), "--out", (tmp / "x").string()}, o),
+      tmp.path());
   EXPECT_EQ(r.exit_code, 2);
   // The same scene is accepted, from the run folder or its checkpoint folder.
   r = restart(scene, o);
@@ -252,11 +263,12 @@ TEST(Checkpoint, RefusesACheckpointOfAnotherSceneOrFormatVersion) {
 TEST(Checkpoint, EveryOptionTakesSimulatedOrWallSeconds) {
   TempDir tmp;
   const std::string scene = scene_file("moored_box_2d.yaml").string();
-  const std::vector<std::string> o = {"--set", "time.end=0.005", "--set", "fluid.dp=0.02",
-                                      "--set", "output.particles=false"};
+  const std::vector<std::string> o = {"--set",         "time.end=0.005", "--set",
+                                      "fluid.dp=0.02", "--set",          "output.particles=false"};
   for (const char* bad : {"abc", "0", "-1", "wall:", "wall:0", "1s"}) {
     const CommandResult r = run_floatsph(
-        args({"run", scene, "--out", (tmp / "bad").string(), "--checkpoint-every", bad}, o), tmp.path());
+        args({"run", scene, "--out", (tmp / "bad").string(), "--checkpoint-every", bad}, o),
+        tmp.path());
     EXPECT_EQ(r.exit_code, 2) << bad;
     EXPECT_NE(r.err.find("--checkpoint-every needs"), std::string::npos) << r.err;
   }
