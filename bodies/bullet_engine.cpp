@@ -320,33 +320,35 @@ btTransform get_bt_transform(BinaryReader& in) {
 }
 
 void put_point(BinaryWriter& out, const btManifoldPoint& p) {
-  for (const btVector3* v : {&p.m_localPointA, &p.m_localPointB, &p.m_positionWorldOnB,
-                             &p.m_positionWorldOnA, &p.m_normalWorldOnB, &p.m_lateralFrictionDir1,
-                             &p.m_lateralFrictionDir2})
+  for (const btVector3* v :
+       {&p.m_localPointA, &p.m_localPointB, &p.m_positionWorldOnB, &p.m_positionWorldOnA,
+        &p.m_normalWorldOnB, &p.m_lateralFrictionDir1, &p.m_lateralFrictionDir2})
     put_bt(out, *v);
-  for (btScalar x : {p.m_distance1, p.m_combinedFriction, p.m_combinedRollingFriction,
-                     p.m_combinedSpinningFriction, p.m_combinedRestitution, p.m_appliedImpulse,
-                     p.m_prevRHS, p.m_appliedImpulseLateral1, p.m_appliedImpulseLateral2,
-                     p.m_contactMotion1, p.m_contactMotion2, p.m_contactCFM, p.m_contactERP,
-                     p.m_frictionCFM})
+  for (btScalar x :
+       {p.m_distance1, p.m_combinedFriction, p.m_combinedRollingFriction,
+        p.m_combinedSpinningFriction, p.m_combinedRestitution, p.m_appliedImpulse, p.m_prevRHS,
+        p.m_appliedImpulseLateral1, p.m_appliedImpulseLateral2, p.m_contactMotion1,
+        p.m_contactMotion2, p.m_contactCFM, p.m_contactERP, p.m_frictionCFM})
     out.put(x);
-  for (int i : {p.m_partId0, p.m_partId1, p.m_index0, p.m_index1, p.m_contactPointFlags, p.m_lifeTime})
+  for (int i :
+       {p.m_partId0, p.m_partId1, p.m_index0, p.m_index1, p.m_contactPointFlags, p.m_lifeTime})
     out.put<std::int32_t>(i);
 }
 
 btManifoldPoint get_point(BinaryReader& in) {
   btManifoldPoint p;
-  for (btVector3* v : {&p.m_localPointA, &p.m_localPointB, &p.m_positionWorldOnB,
-                       &p.m_positionWorldOnA, &p.m_normalWorldOnB, &p.m_lateralFrictionDir1,
-                       &p.m_lateralFrictionDir2})
+  for (btVector3* v :
+       {&p.m_localPointA, &p.m_localPointB, &p.m_positionWorldOnB, &p.m_positionWorldOnA,
+        &p.m_normalWorldOnB, &p.m_lateralFrictionDir1, &p.m_lateralFrictionDir2})
     *v = get_bt_vector(in);
-  for (btScalar* x : {&p.m_distance1, &p.m_combinedFriction, &p.m_combinedRollingFriction,
-                      &p.m_combinedSpinningFriction, &p.m_combinedRestitution, &p.m_appliedImpulse,
-                      &p.m_prevRHS, &p.m_appliedImpulseLateral1, &p.m_appliedImpulseLateral2,
-                      &p.m_contactMotion1, &p.m_contactMotion2, &p.m_contactCFM, &p.m_contactERP,
-                      &p.m_frictionCFM})
+  for (btScalar* x :
+       {&p.m_distance1, &p.m_combinedFriction, &p.m_combinedRollingFriction,
+        &p.m_combinedSpinningFriction, &p.m_combinedRestitution, &p.m_appliedImpulse, &p.m_prevRHS,
+        &p.m_appliedImpulseLateral1, &p.m_appliedImpulseLateral2, &p.m_contactMotion1,
+        &p.m_contactMotion2, &p.m_contactCFM, &p.m_contactERP, &p.m_frictionCFM})
     *x = in.get<btScalar>();
-  for (int* i : {&p.m_partId0, &p.m_partId1, &p.m_index0, &p.m_index1, &p.m_contactPointFlags, &p.m_lifeTime})
+  for (int* i : {&p.m_partId0, &p.m_partId1, &p.m_index0, &p.m_index1, &p.m_contactPointFlags,
+                 &p.m_lifeTime})
     *i = in.get<std::int32_t>();
   return p;
 }
@@ -384,13 +386,16 @@ void restore_manifolds(BinaryReader& in, btCollisionWorld& w) {
   std::vector<char> used(static_cast<std::size_t>(d.getNumManifolds()), 0);
   for (int m = 0; m < d.getNumManifolds(); ++m) d.getManifoldByIndexInternal(m)->clearManifold();
   for (int s = 0; s < n; ++s) {
-    const int a = in.get<std::int32_t>(), b = in.get<std::int32_t>(), count = in.get<std::int32_t>();
-    if (a < 0 || b < 0 || a >= all.size() || b >= all.size() || count < 0 || count > MANIFOLD_CACHE_SIZE)
+    const int a = in.get<std::int32_t>(), b = in.get<std::int32_t>(),
+              count = in.get<std::int32_t>();
+    if (a < 0 || b < 0 || a >= all.size() || b >= all.size() || count < 0 ||
+        count > MANIFOLD_CACHE_SIZE)
       throw BinaryFormatError("a contact manifold names no object of this scene");
     btPersistentManifold* target = nullptr;
     for (int m = 0; m < d.getNumManifolds() && !target; ++m) {
       btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
-      if (!used[m] && pm->getBody0() == all[a] && pm->getBody1() == all[b]) target = pm, used[m] = 1;
+      if (!used[m] && pm->getBody0() == all[a] && pm->getBody1() == all[b])
+        target = pm, used[m] = 1;
     }
     for (int k = 0; k < count; ++k) {
       const btManifoldPoint p = get_point(in);

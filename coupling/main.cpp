@@ -67,7 +67,8 @@ int main(int argc, char** argv) {
     } else if (a == "--checkpoint-every" && cmd == "run") {
       const char* v = value("--checkpoint-every");
       if (!v || !floatsph::parse_checkpoint_every(v, o))
-        return usage_error("--checkpoint-every needs SECONDS (simulated) or wall:SECONDS, positive");
+        return usage_error(
+            "--checkpoint-every needs SECONDS (simulated) or wall:SECONDS, positive");
     } else if (a == "--restart" && cmd == "run") {
       const char* v = value("--restart");
       if (!v) return usage_error("--restart needs the folder of a checkpointed run");

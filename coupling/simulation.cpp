@@ -174,7 +174,8 @@ RunResult Simulation<Dim>::run() {
   // Checkpoints: at the first step end at or after each multiple of
   // checkpoint_every (simulated), or checkpoint_every_wall after the last.
   const double every = options_.checkpoint_every, every_wall = options_.checkpoint_every_wall;
-  Real next_checkpoint = every > 0 ? (std::floor(solver_->time() / every + 1e-9) + 1.0) * every : 0.0;
+  Real next_checkpoint =
+      every > 0 ? (std::floor(solver_->time() / every + 1e-9) + 1.0) * every : 0.0;
   double last_checkpoint_wall = wall0;
   int stopped_by = 0;
   std::string fault;
@@ -236,8 +237,7 @@ RunResult Simulation<Dim>::run() {
   r.steps = solver_->steps();
   r.sim_time = solver_->time();
   r.wall_seconds = omp_get_wtime() - wall0;
-  r.particle_steps_per_second =
-      r.wall_seconds > 0 ? n * (r.steps - steps0) / r.wall_seconds : 0.0;
+  r.particle_steps_per_second = r.wall_seconds > 0 ? n * (r.steps - steps0) / r.wall_seconds : 0.0;
   if (stopped_by != 0) {
     // Between two steps: the rows and snapshots so far are written below.
     write_checkpoint();
@@ -246,8 +246,11 @@ RunResult Simulation<Dim>::run() {
     std::snprintf(m, sizeof m,
                   "stopped by %s at t = %.6g s (step %ld); checkpoint written to %s: continue with "
                   "floatsph run SCENE.yaml --restart %s",
-                  stopped_by == SIGINT ? "SIGINT" : stopped_by == SIGTERM ? "SIGTERM" : "a signal",
-                  r.sim_time, r.steps, checkpoint_file(options_.out_dir).c_str(), options_.out_dir.c_str());
+                  stopped_by == SIGINT    ? "SIGINT"
+                  : stopped_by == SIGTERM ? "SIGTERM"
+                                          : "a signal",
+                  r.sim_time, r.steps, checkpoint_file(options_.out_dir).c_str(),
+                  options_.out_dir.c_str());
     r.message = m;
   }
   if (!fault.empty()) {
@@ -257,8 +260,9 @@ RunResult Simulation<Dim>::run() {
     output_->snapshot<Dim>(solver_->time(), solver_->particles());
   }
   output_->flush();
-  output_->write_summary(
-      summary(r, !fault.empty() ? "error" : stopped_by != 0 ? "interrupted" : "ok"));
+  output_->write_summary(summary(r, !fault.empty()    ? "error"
+                                    : stopped_by != 0 ? "interrupted"
+                                                      : "ok"));
   return r;
 }
 
@@ -294,7 +298,9 @@ int run_dim(const SceneConfig& scene, RunOptions options, const fs::path& checkp
   const auto& tm = sim.solver().timings();
   const double total = tm.neighbor_search + tm.forces + tm.update + tm.boundary_motion;
   std::printf("%s: %s\n", scene.name.c_str(),
-              r.exit_code == 0 ? "finished" : r.exit_code > 128 ? "interrupted" : "FAILED");
+              r.exit_code == 0    ? "finished"
+              : r.exit_code > 128 ? "interrupted"
+                                  : "FAILED");
   if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
   std::printf("  simulated %.6g s in %ld steps, %.2f s wall, %.3g particle-steps/s on %d threads\n",
               r.sim_time, r.steps, r.wall_seconds, r.particle_steps_per_second,
@@ -354,7 +360,9 @@ int run_scene(const RunOptions& options_in) {
   if (!options.restart_dir.empty()) {
     // The restarted run continues in the folder of the checkpointed one.
     if (!options.out_dir.empty()) {
-      std::fprintf(stderr, "floatsph: --restart continues in the folder of the checkpointed run; drop --out\n");
+      std::fprintf(
+          stderr,
+          "floatsph: --restart continues in the folder of the checkpointed run; drop --out\n");
       return 2;
     }
     try {
