@@ -94,7 +94,10 @@ void RunOutput::restore_state(BinaryReader& in) {
     e.time = in.get<double>();
     e.file = in.get_string();
   }
-  if (pvd_) pvd_->restore(std::move(entries));
+  if (pvd_) {
+    pvd_->restore(std::move(entries));
+    pvd_->write();  // the collection as at the checkpoint
+  }
 }
 
 template void RunOutput::snapshot<2>(double, const ParticleSet<2>&);

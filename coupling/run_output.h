@@ -35,7 +35,8 @@ class RunOutput {
 
   // Checkpoint: the rows of the three tables as written (their exact text),
   // the snapshot count and the .pvd entries, so that a restart continues
-  // every file exactly where the checkpoint left it.
+  // every file exactly where the checkpoint left it (restore_state rewrites
+  // particles.pvd as it was then; flush() rewrites the tables).
   void save_state(BinaryWriter& out) const;
   void restore_state(BinaryReader& in);
 

@@ -222,7 +222,7 @@ RunResult Simulation<Dim>::run() {
       while (next_output <= t + 1e-12) next_output += tc.output_interval;
     }
     const double now = omp_get_wtime();
-    if ((stopped_by = stop_signal()) != 0) break;
+    if (!last && (stopped_by = stop_signal()) != 0) break;
     if (!last && ((every > 0 && t >= next_checkpoint - 1e-12) ||
                   (every_wall > 0 && now - last_checkpoint_wall >= every_wall))) {
       write_checkpoint();
