@@ -296,6 +296,172 @@ int BulletEngine::mooring_count() const {
   return static_cast<int>(impl_->moorings.size());
 }
 
+namespace {
+
+void put_bt(BinaryWriter& out, const btVector3& v) {
+  out.put(v.x()), out.put(v.y()), out.put(v.z());
+}
+
+btVector3 get_bt_vector(BinaryReader& in) {
+  const btScalar x = in.get<btScalar>(), y = in.get<btScalar>(), z = in.get<btScalar>();
+  return btVector3(x, y, z);
+}
+
+void put_bt(BinaryWriter& out, const btTransform& t) {
+  for (int r = 0; r < 3; ++r) put_bt(out, t.getBasis().getRow(r));
+  put_bt(out, t.getOrigin());
+}
+
+btTransform get_bt_transform(BinaryReader& in) {
+  btMatrix3x3 basis;
+  for (int r = 0; r < 3; ++r) basis[r] = get_bt_vector(in);
+  const btVector3 origin = get_bt_vector(in);
+  return btTransform(basis, origin);
+}
+
+void put_point(BinaryWriter& out, const btManifoldPoint& p) {
+  for (const btVector3* v :
+       {&p.m_localPointA, &p.m_localPointB, &p.m_positionWorldOnB, &p.m_positionWorldOnA,
+        &p.m_normalWorldOnB, &p.m_lateralFrictionDir1, &p.m_lateralFrictionDir2})
+    put_bt(out, *v);
+  for (btScalar x :
+       {p.m_distance1, p.m_combinedFriction, p.m_combinedRollingFriction,
+        p.m_combinedSpinningFriction, p.m_combinedRestitution, p.m_appliedImpulse, p.m_prevRHS,
+        p.m_appliedImpulseLateral1, p.m_appliedImpulseLateral2, p.m_contactMotion1,
+        p.m_contactMotion2, p.m_contactCFM, p.m_contactERP, p.m_frictionCFM})
+    out.put(x);
+  for (int i :
+       {p.m_partId0, p.m_partId1, p.m_index0, p.m_index1, p.m_contactPointFlags, p.m_lifeTime})
+    out.put<std::int32_t>(i);
+}
+
+btManifoldPoint get_point(BinaryReader& in) {
+  btManifoldPoint p;
+  for (btVector3* v :
+       {&p.m_localPointA, &p.m_localPointB, &p.m_positionWorldOnB, &p.m_positionWorldOnA,
+        &p.m_normalWorldOnB, &p.m_lateralFrictionDir1, &p.m_lateralFrictionDir2})
+    *v = get_bt_vector(in);
+  for (btScalar* x :
+       {&p.m_distance1, &p.m_combinedFriction, &p.m_combinedRollingFriction,
+        &p.m_combinedSpinningFriction, &p.m_combinedRestitution, &p.m_appliedImpulse, &p.m_prevRHS,
+        &p.m_appliedImpulseLateral1, &p.m_appliedImpulseLateral2, &p.m_contactMotion1,
+        &p.m_contactMotion2, &p.m_contactCFM, &p.m_contactERP, &p.m_frictionCFM})
+    *x = in.get<btScalar>();
+  for (int* i : {&p.m_partId0, &p.m_partId1, &p.m_index0, &p.m_index1, &p.m_contactPointFlags,
+                 &p.m_lifeTime})
+    *i = in.get<std::int32_t>();
+  return p;
+}
+
+int object_index(const btCollisionWorld& w, const btCollisionObject* o) {
+  const btCollisionObjectArray& all = w.getCollisionObjectArray();
+  for (int i = 0; i < all.size(); ++i)
+    if (all[i] == o) return i;
+  return -1;
+}
+
+// The contact manifolds (their points with the impulses that warm-start the
+// next step's contact solver), each named by its two objects' indices.
+void save_manifolds(BinaryWriter& out, btCollisionWorld& w) {
+  btDispatcher& d = *w.getDispatcher();
+  out.put<std::int32_t>(d.getNumManifolds());
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold& pm = *d.getManifoldByIndexInternal(m);
+    out.put<std::int32_t>(object_index(w, pm.getBody0()));
+    out.put<std::int32_t>(object_index(w, pm.getBody1()));
+    out.put<std::int32_t>(pm.getNumContacts());
+    for (int k = 0; k < pm.getNumContacts(); ++k) put_point(out, pm.getContactPoint(k));
+  }
+}
+
+// Recreates the manifolds by one collision pass on the restored poses,
+// then puts the saved points into those of the same object pairs (in the
+// saved order; several manifolds of one pair, as of compound shapes, in
+// turn). A manifold the pass does not recreate is lost.
+void restore_manifolds(BinaryReader& in, btCollisionWorld& w) {
+  const int n = in.get<std::int32_t>();
+  w.performDiscreteCollisionDetection();
+  btDispatcher& d = *w.getDispatcher();
+  const btCollisionObjectArray& all = w.getCollisionObjectArray();
+  std::vector<char> used(static_cast<std::size_t>(d.getNumManifolds()), 0);
+  for (int m = 0; m < d.getNumManifolds(); ++m) d.getManifoldByIndexInternal(m)->clearManifold();
+  for (int s = 0; s < n; ++s) {
+    const int a = in.get<std::int32_t>(), b = in.get<std::int32_t>(),
+              count = in.get<std::int32_t>();
+    if (a < 0 || b < 0 || a >= all.size() || b >= all.size() || count < 0 ||
+        count > MANIFOLD_CACHE_SIZE)
+      throw BinaryFormatError("a contact manifold names no object of this scene");
+    btPersistentManifold* target = nullptr;
+    for (int m = 0; m < d.getNumManifolds() && !target; ++m) {
+      btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+      if (!used[m] && pm->getBody0() == all[a] && pm->getBody1() == all[b])
+        target = pm, used[m] = 1;
+    }
+    for (int k = 0; k < count; ++k) {
+      const btManifoldPoint p = get_point(in);
+      if (target) target->addManifoldPoint(p);
+    }
+  }
+}
+
+}  // namespace
+
+// What a btRigidBody carries from one stepSimulation to the next without
+// contacts: its transforms, velocities and split-impulse velocities (forces
+// are cleared after each step; the inertia tensor follows from the pose).
+// The contact manifolds are saved too (restore_manifolds above).
+void BulletEngine::save_state(BinaryWriter& out) const {
+  const Impl& m = *impl_;
+  out.put(m.time);
+  out.put<std::uint64_t>(m.bodies.size());
+  for (const Impl::Body& b : m.bodies) {
+    const btRigidBody& r = *b.rigid;
+    put_bt(out, r.getWorldTransform());
+    put_bt(out, r.getInterpolationWorldTransform());
+    put_bt(out, r.getLinearVelocity());
+    put_bt(out, r.getAngularVelocity());
+    put_bt(out, r.getInterpolationLinearVelocity());
+    put_bt(out, r.getInterpolationAngularVelocity());
+    put_bt(out, r.getPushVelocity());
+    put_bt(out, r.getTurnVelocity());
+    out.put(b.fluid_force);
+    out.put(b.fluid_moment);
+    out.put(b.linear_acceleration);
+    out.put(b.angular_acceleration);
+  }
+  out.put<std::uint64_t>(m.hinges.size());
+  for (const Impl::Hinge& h : m.hinges) out.put(h.spring.tracked_angle());
+  save_manifolds(out, *m.world);
+}
+
+void BulletEngine::restore_state(BinaryReader& in) {
+  Impl& m = *impl_;
+  const Real time = in.get<Real>();
+  if (in.get<std::uint64_t>() != m.bodies.size())
+    throw BinaryFormatError("the Bullet engine holds another number of bodies");
+  for (Impl::Body& b : m.bodies) {
+    btRigidBody& r = *b.rigid;
+    r.setWorldTransform(get_bt_transform(in));
+    r.setInterpolationWorldTransform(get_bt_transform(in));
+    r.setLinearVelocity(get_bt_vector(in));
+    r.setAngularVelocity(get_bt_vector(in));
+    r.setInterpolationLinearVelocity(get_bt_vector(in));
+    r.setInterpolationAngularVelocity(get_bt_vector(in));
+    r.setPushVelocity(get_bt_vector(in));
+    r.setTurnVelocity(get_bt_vector(in));
+    r.updateInertiaTensor();
+    in.get(b.fluid_force);
+    in.get(b.fluid_moment);
+    in.get(b.linear_acceleration);
+    in.get(b.angular_acceleration);
+  }
+  if (in.get<std::uint64_t>() != m.hinges.size())
+    throw BinaryFormatError("the Bullet engine holds another number of hinges");
+  for (Impl::Hinge& h : m.hinges) h.spring.set_tracked_angle(in.get<Real>());
+  m.time = time;
+  restore_manifolds(in, *m.world);
+}
+
 Real BulletEngine::hinge_angle(int hinge) const {
   if (hinge < 0 || hinge >= static_cast<int>(impl_->hinges.size())) {
     throw std::out_of_range("no hinge with index " + std::to_string(hinge));

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "coupling/benchmark.h"
+#include "coupling/checkpoint.h"
 #include "coupling/run_options.h"
 #include "coupling/simulation.h"
 
@@ -68,6 +69,19 @@ void add_run_options(CLI::App& run, RunOptions& o) {
       ->type_name("N");
   run.add_flag("--force", o.force, "replace a non-empty output folder (otherwise exit 2)");
   run.add_flag("--quiet", o.quiet, "no progress output");
+  run.add_option_function<std::string>(
+         "--checkpoint-every",
+         [&o](const std::string& text) {
+           if (!parse_checkpoint_every(text, o))
+             throw CLI::ValidationError("--checkpoint-every",
+                                        "--checkpoint-every needs SECONDS (simulated) or "
+                                        "wall:SECONDS, positive; got '" + text + "'");
+         },
+         "write a checkpoint every SECONDS of simulated time, or wall:SECONDS of wall time")
+      ->type_name("SECONDS|wall:SECONDS");
+  run.add_option("--restart", o.restart_dir,
+                 "continue the checkpointed run in DIR (its output folder or DIR/checkpoint)")
+      ->type_name("DIR");
 }
 
 void add_benchmark_options(CLI::App& bench, BenchmarkOptions& o) {
@@ -124,7 +138,8 @@ int run_command_line(int argc, char** argv) {
   CLI::App app("floatsph: weakly compressible SPH fluid coupled to rigid bodies.", "floatsph");
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 ok; 1 the run failed (went unstable); 2 bad input or bad usage.\n"
+      "Exit codes: 0 ok; 1 the run failed (went unstable); 2 bad input or bad usage;\n"
+      "130/143 stopped by SIGINT/SIGTERM after writing a checkpoint.\n"
       "'floatsph COMMAND --help' lists the options of one command.");
   RunOptions run_options;
   BenchmarkOptions bench_options;
