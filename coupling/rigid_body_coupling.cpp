@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "sph/kernel_dispatch.h"
 #include "sph/neighbor_grid.h"
 
 namespace floatsph {
@@ -128,12 +129,9 @@ std::vector<Real> RigidBodyCoupling<Dim>::surface_pressures(const ParticleSet<Di
   std::vector<Real> p;
   const RigidPose pose = pose_at(b, t_eval);
   const Real radius = 2.0 * settings_.h;
-  if (settings_.kernel == KernelType::CubicSpline)
-    sample_surface_pressures(ps, shells_[b], pose, settings_.gravity, CubicSpline<Dim>(settings_.h),
-                             radius, p);
-  else
-    sample_surface_pressures(ps, shells_[b], pose, settings_.gravity, WendlandC2<Dim>(settings_.h),
-                             radius, p);
+  with_kernel<Dim>(settings_.kernel, settings_.h, [&](const auto& kernel) {
+    sample_surface_pressures(ps, shells_[b], pose, settings_.gravity, kernel, radius, p);
+  });
   return p;
 }
 

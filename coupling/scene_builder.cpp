@@ -5,13 +5,17 @@
 
 #include "configs/config_error.h"
 #include "sph/equation_of_state.h"
+#include "sph/kernel_dispatch.h"
 #include "sph/lattice.h"
 
 namespace floatsph {
 namespace {
 
+// By the YAML name, which configs and sph/kernel_list.def share, so a
+// kernel the solver does not list is an error, not another kernel.
 KernelType kernel_of(KernelKind k) {
-  return k == KernelKind::CubicSpline ? KernelType::CubicSpline : KernelType::WendlandC2;
+  if (const auto t = kernel_from_name(enum_name(k))) return *t;
+  throw std::invalid_argument("no solver kernel named " + std::string(enum_name(k)));
 }
 
 ViscosityType viscosity_of(ViscosityModel m) {

@@ -15,7 +15,6 @@
 #include "sph/equation_of_state.h"
 #include "sph/force_model.h"
 #include "sph/pair_loop.h"
-#include "sph/sps_stress.h"
 #include "sph/viscosity.h"
 
 namespace floatsph {
@@ -30,19 +29,20 @@ class FluidForces final : public ForceModel<Dim> {
     eos_.gamma = o.gamma;
     eta2_ = 0.01 * o.h * o.h;
     w_dp_ = kernel_.W(o.dp);
+    viscous_dt_limit_ = Viscosity::dt_limit(o);
   }
 
   const char* description() const override { return Kernel::name; }
+  KernelType kernel() const override { return Kernel::type; }
+  ViscosityType viscosity() const override { return Viscosity::type; }
+  Real viscous_dt_limit() const override { return viscous_dt_limit_; }
 
   void compute(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
                Derivatives<Dim>& out) override {
     const int n = static_cast<int>(ps.size());
     out.resize(n, opt_.xsph);
     prepare_pressures(ps, grid);
-    if constexpr (Viscosity::needs_stress) {
-      compute_sps_stress(ps, grid, kernel_, opt_.dp, opt_.sps_cs, opt_.sps_ci, tau_over_rho2_);
-      visc_.tau_over_rho2 = &tau_over_rho2_;
-    }
+    visc_.prepare(ps, grid, kernel_);
     const bool dbc = opt_.boundary == BoundaryType::Dbc;
     Real max_acc = 0.0, max_mu = 0.0;
     parallel_over(grid.sorted_order(), max_acc, max_mu, [&](int a, Real& macc, Real& mmu) {
@@ -164,9 +164,8 @@ class FluidForces final : public ForceModel<Dim> {
   Viscosity visc_;
   Diffusion diff_;
   TaitEquationOfState eos_;
-  Real eta2_ = 0.0, w_dp_ = 1.0;
+  Real eta2_ = 0.0, w_dp_ = 1.0, viscous_dt_limit_ = 0.0;
   std::vector<Real> p_over_rho2_, tensile_r_;
-  std::vector<Mat<Dim>> tau_over_rho2_;
 };
 
 }  // namespace floatsph

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "sph/kernels.h"
+#include "sph/kernel_dispatch.h"
 #include "sph/particle_shifting.h"
 #include "sph/shepard_filter.h"
 
@@ -49,8 +49,7 @@ Real FluidSolver<Dim>::stable_dt() const {
   Real dt_f = d_.max_acceleration > 0.0 ? std::sqrt(h / d_.max_acceleration) : 1e30;
   Real dt_cv = h / (opt_.c0 + d_.max_mu);
   Real dt = std::min(dt_f, dt_cv);
-  if (opt_.viscosity == ViscosityType::Laminar || opt_.viscosity == ViscosityType::LaminarSps)
-    dt = std::min(dt, 0.125 * h * h / opt_.nu);
+  dt = std::min(dt, forces_->viscous_dt_limit());  // +infinity for inviscid models
   return opt_.cfl * dt;
 }
 
@@ -72,19 +71,15 @@ Real FluidSolver<Dim>::step(Real dt_cap) {
   ++steps_;
   // Post-step passes on the final positions (the grid holds the half-step ones).
   const bool shepard_now = opt_.shepard_every > 0 && steps_ % opt_.shepard_every == 0;
-  if (shepard_now || opt_.shifting) rebuild_grid();
-  if (shepard_now) {
-    if (opt_.kernel == KernelType::CubicSpline)
-      apply_shepard_filter(ps_, grid_, CubicSpline<Dim>(opt_.h));
-    else
-      apply_shepard_filter(ps_, grid_, WendlandC2<Dim>(opt_.h));
-  }
-  if (opt_.shifting) {  // the Shepard filter moves no particle: the grid is still valid
-    const ShiftingSettings& s = opt_.shifting_settings;
-    if (opt_.kernel == KernelType::CubicSpline)
-      apply_particle_shifting(ps_, grid_, CubicSpline<Dim>(opt_.h), opt_.h, opt_.dp, dt, s);
-    else
-      apply_particle_shifting(ps_, grid_, WendlandC2<Dim>(opt_.h), opt_.h, opt_.dp, dt, s);
+  if (shepard_now || opt_.shifting) {
+    rebuild_grid();
+    // Both passes weigh neighbours by the kernel the force model was built with.
+    with_kernel<Dim>(forces_->kernel(), opt_.h, [&](const auto& kernel) {
+      if (shepard_now) apply_shepard_filter(ps_, grid_, kernel);
+      // The Shepard filter moves no particle: the grid is still valid.
+      if (opt_.shifting)
+        apply_particle_shifting(ps_, grid_, kernel, opt_.h, opt_.dp, dt, opt_.shifting_settings);
+    });
   }
   const double after = timings_.forces + timings_.neighbor_search + timings_.boundary_motion;
   timings_.update += (omp_get_wtime() - t_start) - (after - before);

@@ -1,23 +1,21 @@
 #include "sph/force_model.h"
 
-#include <stdexcept>
+#include <type_traits>
 
-#include "sph/kernels.h"
+#include "sph/kernel_dispatch.h"
 
 namespace floatsph {
 
+// Defined in sph/force_model_factory.h, instantiated once per kernel and
+// dimension in the files sph/CMakeLists.txt generates from sph/kernel_list.def.
 template <int Dim, class Kernel>
 std::unique_ptr<ForceModel<Dim>> make_force_model_for_kernel(const SchemeOptions<Dim>& o);
 
 template <int Dim>
 std::unique_ptr<ForceModel<Dim>> make_force_model(const SchemeOptions<Dim>& o) {
-  switch (o.kernel) {
-    case KernelType::CubicSpline:
-      return make_force_model_for_kernel<Dim, CubicSpline<Dim>>(o);
-    case KernelType::WendlandC2:
-      return make_force_model_for_kernel<Dim, WendlandC2<Dim>>(o);
-  }
-  throw std::logic_error("unknown kernel");
+  return with_kernel<Dim>(o.kernel, o.h, [&](const auto& kernel) {
+    return make_force_model_for_kernel<Dim, std::decay_t<decltype(kernel)>>(o);
+  });
 }
 
 template std::unique_ptr<ForceModel<2>> make_force_model<2>(const SchemeOptions<2>&);

@@ -21,6 +21,12 @@ class ForceModel {
   virtual void compute(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
                        Derivatives<Dim>& out) = 0;
   virtual const char* description() const = 0;
+  // The kernel and viscosity model this instantiation was built for.
+  virtual KernelType kernel() const = 0;
+  virtual ViscosityType viscosity() const = 0;
+  // The largest stable time step the viscosity model allows (+infinity when
+  // it sets none).
+  virtual Real viscous_dt_limit() const = 0;
 };
 
 template <int Dim>

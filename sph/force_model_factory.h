@@ -1,12 +1,14 @@
 // Turns SchemeOptions into one FluidForces instantiation. Each kernel and
-// dimension is instantiated in its own .cpp file so the build spreads over
-// cores; make_force_model (force_model.cpp) only switches on the kernel.
+// dimension is instantiated in its own generated .cpp file (sph/CMakeLists.txt)
+// so the build spreads over cores; make_force_model (force_model.cpp) only
+// dispatches on the kernel.
 #pragma once
 
 #include <memory>
 #include <stdexcept>
 
 #include "sph/fluid_forces.h"
+#include "sph/viscosity_dispatch.h"
 
 namespace floatsph {
 
@@ -36,20 +38,8 @@ std::unique_ptr<ForceModel<Dim>> with_diffusion(const SchemeOptions<Dim>& o, Vis
 
 template <int Dim, class Kernel>
 std::unique_ptr<ForceModel<Dim>> make_force_model_for_kernel(const SchemeOptions<Dim>& o) {
-  switch (o.viscosity) {
-    case ViscosityType::None:
-      return with_diffusion<Dim, Kernel>(o, NoViscosity{});
-    case ViscosityType::Artificial:
-      return with_diffusion<Dim, Kernel>(o, ArtificialViscosity{o.alpha * o.c0 * o.h});
-    case ViscosityType::Laminar:
-      return with_diffusion<Dim, Kernel>(o, LaminarViscosity{4.0 * o.nu});
-    case ViscosityType::LaminarSps: {
-      LaminarSpsViscosityT<Dim> v;
-      v.laminar = LaminarViscosity{4.0 * o.nu};
-      return with_diffusion<Dim, Kernel>(o, v);
-    }
-  }
-  throw std::logic_error("unknown viscosity model");
+  return with_viscosity<Dim>(
+      o, [&](auto visc) { return with_diffusion<Dim, Kernel>(o, std::move(visc)); });
 }
 
 }  // namespace floatsph

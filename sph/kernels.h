@@ -1,8 +1,11 @@
-// Smoothing kernels. Both have compact support r < 2h.
+// Smoothing kernels. Each has compact support r < 2h.
 // W(r) is the kernel value; grad_factor(r) = (dW/dr) / r, so that
 // grad_a W_ab = r_ab * grad_factor(|r_ab|).
+// A new kernel: its template here (type, name, support, W, grad_factor), one
+// line in sph/kernel_list.def, and its tests (tests/sph/kernels.cpp).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -10,7 +13,12 @@
 
 namespace floatsph {
 
-enum class KernelType { CubicSpline, WendlandC2 };
+// One value per entry of sph/kernel_list.def, in its order.
+enum class KernelType {
+#define FLOATSPH_KERNEL(T) T,
+#include "sph/kernel_list.def"
+#undef FLOATSPH_KERNEL
+};
 
 // Monaghan & Lattanzio (1985) cubic B-spline.
 template <int Dim>

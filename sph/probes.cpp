@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sph/kernel_dispatch.h"
+
 namespace floatsph {
 namespace {
 
@@ -118,7 +120,7 @@ std::unique_ptr<Probe<Dim>> make_with_kernel(const ProbeSpec<Dim>& s, Kernel k, 
     case ProbeKind::Mass:
       return std::make_unique<MassProbe<Dim>>(s.name);
   }
-  return nullptr;
+  throw std::invalid_argument("unknown probe kind " + std::to_string(static_cast<int>(s.kind)));
 }
 
 }  // namespace
@@ -126,8 +128,7 @@ std::unique_ptr<Probe<Dim>> make_with_kernel(const ProbeSpec<Dim>& s, Kernel k, 
 template <int Dim>
 std::unique_ptr<Probe<Dim>> make_probe(const ProbeSpec<Dim>& spec, KernelType kernel, Real h,
                                        Real dp) {
-  if (kernel == KernelType::CubicSpline) return make_with_kernel(spec, CubicSpline<Dim>(h), dp);
-  return make_with_kernel(spec, WendlandC2<Dim>(h), dp);
+  return with_kernel<Dim>(kernel, h, [&](const auto& k) { return make_with_kernel(spec, k, dp); });
 }
 
 template std::unique_ptr<Probe<2>> make_probe<2>(const ProbeSpec<2>&, KernelType, Real, Real);

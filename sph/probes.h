@@ -37,7 +37,8 @@ struct ProbeSpec {
   Real line_lo = 0.0, line_hi = 1.0;  // elevation: vertical extent scanned
 };
 
-// h: smoothing length; dp: particle spacing; kernel by type.
+// h: smoothing length; dp: particle spacing; kernel: the scene's, made by with_kernel
+// (sph/kernel_dispatch.h; throws for a value outside the enum).
 template <int Dim>
 std::unique_ptr<Probe<Dim>> make_probe(const ProbeSpec<Dim>& spec, KernelType kernel, Real h,
                                        Real dp);

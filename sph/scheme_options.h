@@ -9,7 +9,12 @@
 
 namespace floatsph {
 
-enum class ViscosityType { None, Artificial, Laminar, LaminarSps };
+// One value per entry of sph/viscosity_list.def, in its order.
+enum class ViscosityType {
+#define FLOATSPH_VISCOSITY(V, P) V,
+#include "sph/viscosity_list.def"
+#undef FLOATSPH_VISCOSITY
+};
 enum class DiffusionType { None, Molteni, Fourtakas };
 enum class BoundaryType { Dbc, Adami };
 enum class IntegratorType { Symplectic, PredictorCorrector };

@@ -19,7 +19,7 @@
 #include "configs/scene_loader.h"
 #include "coupling/simulation.h"
 #include "integration_util.h"
-#include "sph/kernels.h"
+#include "sph/kernel_dispatch.h"
 
 namespace floatsph::integration {
 namespace {
@@ -53,9 +53,8 @@ Real weighted_height(const ParticleSet<Dim>& ps, const Vec<Dim>& at, const Kerne
 template <int Dim>
 Real effective_probe_height(const FluidSolver<Dim>& s, const Vec<Dim>& at) {
   const auto& o = s.options();
-  if (o.kernel == KernelType::CubicSpline)
-    return weighted_height(s.particles(), at, CubicSpline<Dim>(o.h));
-  return weighted_height(s.particles(), at, WendlandC2<Dim>(o.h));
+  return with_kernel<Dim>(o.kernel, o.h,
+                          [&](const auto& k) { return weighted_height(s.particles(), at, k); });
 }
 
 template <int Dim>
