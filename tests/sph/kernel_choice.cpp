@@ -56,7 +56,8 @@ TEST(KernelChoice, EveryKernelTypeDispatchesToItsOwnKernel3D) {
 }
 
 TEST(KernelChoice, NamesAndUnknownValues) {
-  ASSERT_EQ(kernel_names.size(), 2u);
+  EXPECT_EQ(kernel_from_name("wendland_c2"), KernelType::WendlandC2);
+  EXPECT_EQ(kernel_from_name("cubic_spline"), KernelType::CubicSpline);
   EXPECT_EQ(kernel_name(KernelType::WendlandC2), "wendland_c2");
   EXPECT_EQ(kernel_name(KernelType::CubicSpline), "cubic_spline");
   EXPECT_FALSE(kernel_from_name("gaussian").has_value());
@@ -115,7 +116,8 @@ TEST(ViscosityChoice, EveryViscosityTypeDispatchesToItsOwnPolicy) {
     names.insert(std::string(name));
   }
   EXPECT_EQ(names.size(), viscosity_names.size());
-  ASSERT_EQ(viscosity_names.size(), 4u);
+  for (const char* known : {"none", "artificial", "laminar", "laminar_sps"})
+    EXPECT_EQ(names.count(known), 1u) << known;
   o.viscosity = ViscosityType::Artificial;
   EXPECT_EQ(with_viscosity<2>(o,
                               [](const auto& v) {

@@ -7,7 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <type_traits>
 #include <vector>
+
+#include "sph/kernel_dispatch.h"
 
 namespace floatsph {
 namespace {
@@ -132,6 +135,29 @@ TEST(Kernels, CompactSupport) {
     expect_compact_support<Wendland<3>>(h);
   }
 }
+
+// Every kernel of sph/kernel_list.def, a new one included, with_kernel picks
+// from the list: normalised, gradient consistent with W, compact, 2D and 3D.
+template <int Dim, class Kernel>
+struct Listed : Kernel {
+  static constexpr int dim_for_test = Dim;
+  using Kernel::Kernel;
+};
+
+template <int Dim>
+void expect_every_listed_kernel_sound() {
+  for (const auto& [type, name] : kernel_names) {
+    with_kernel<Dim>(type, 1.0, [&](const auto& kernel) {
+      using K = Listed<Dim, std::decay_t<decltype(kernel)>>;
+      expect_normalised<K>(Dim == 2 ? 40 : 16);
+      expect_gradient_matches_derivative<K>();
+      for (Real h : kSmoothingLengths) expect_compact_support<K>(h);
+    });
+  }
+}
+
+TEST(Kernels, EveryListedKernelIsSound2D) { expect_every_listed_kernel_sound<2>(); }
+TEST(Kernels, EveryListedKernelIsSound3D) { expect_every_listed_kernel_sound<3>(); }
 
 // (Fixed) kernels.h computes q = r * inv_h with inv_h = 1/h rounded, so for
 // about one h in eight q(2h) rounds to 2 - 2^-52 < 2 and W(2h), grad_factor(2h)
