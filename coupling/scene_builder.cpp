@@ -7,25 +7,23 @@
 #include "sph/equation_of_state.h"
 #include "sph/kernel_dispatch.h"
 #include "sph/lattice.h"
+#include "sph/viscosity_dispatch.h"
 
 namespace floatsph {
 namespace {
 
-// By the YAML name, which configs and sph/kernel_list.def share, so a
-// kernel the solver does not list is an error, not another kernel.
+// By the YAML name, which configs shares with sph/kernel_list.def and
+// sph/viscosity_list.def: a choice the solver does not list is an error,
+// never another kernel or model.
 KernelType kernel_of(KernelKind k) {
   if (const auto t = kernel_from_name(enum_name(k))) return *t;
   throw std::invalid_argument("no solver kernel named " + std::string(enum_name(k)));
 }
 
 ViscosityType viscosity_of(ViscosityModel m) {
-  switch (m) {
-    case ViscosityModel::Artificial: return ViscosityType::Artificial;
-    case ViscosityModel::Laminar: return ViscosityType::Laminar;
-    case ViscosityModel::LaminarSps: return ViscosityType::LaminarSps;
-    case ViscosityModel::None: return ViscosityType::None;
-  }
-  return ViscosityType::None;
+  for (const auto& [type, name] : viscosity_names)
+    if (name == enum_name(m)) return type;
+  throw std::invalid_argument("no solver viscosity model named " + std::string(enum_name(m)));
 }
 
 DiffusionType diffusion_of(DensityDiffusionModel m) {

@@ -3,13 +3,15 @@
 // on a known non-linear pressure field equals the Shepard interpolation with
 // that kernel and the hydrostatic correction of rigid_body_coupling.h,
 // computed here by brute force, and the two kernels give different values.
-// Every YAML kernel name is a solver kernel (no fallback in the mapping).
+// Every YAML kernel and viscosity name is a solver kernel or model (no
+// fallback in the mapping).
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "configs/config_enums.h"
 #include "sph/kernel_dispatch.h"
+#include "sph/viscosity_dispatch.h"
 #include "tests/coupling/coupling_test_util.h"
 
 namespace floatsph {
@@ -58,8 +60,7 @@ std::vector<Real> surface_pressures_by_hand(const ParticleSet<2>& ps, const Body
 }
 
 TEST(KernelChoice, SurfacePressureUsesTheScenesKernel) {
-  std::vector<Real> by_kernel[2];
-  int n = 0;
+  std::vector<std::vector<Real>> by_kernel;
   for (const auto& [type, name] : kernel_names) {
     test::CoupledRun<2> run(kScene, {"scheme.kernel=" + std::string(name)});
     ASSERT_NE(run.bodies, nullptr);
@@ -81,15 +82,15 @@ TEST(KernelChoice, SurfacePressureUsesTheScenesKernel) {
     ASSERT_GT(got.size(), 10u);
     for (std::size_t k = 0; k < got.size(); ++k)
       EXPECT_NEAR(got[k], expected[k], 1e-11 * std::abs(expected[k])) << name << " element " << k;
-    by_kernel[n++] = expected;
+    by_kernel.push_back(expected);
   }
-  ASSERT_EQ(n, 2);
-  Real max_diff = 0.0;
+  ASSERT_GE(by_kernel.size(), 2u);
+  Real max_diff = 0.0;  // between the first two kernels of the list
   for (std::size_t k = 0; k < by_kernel[0].size(); ++k)
     max_diff = std::max(max_diff, std::abs(by_kernel[0][k] - by_kernel[1][k]));
-  std::printf(
-      "[ measured ] surface pressure, cubic spline against Wendland C2: max |dp| = %.3f Pa\n",
-      max_diff);
+  std::printf("[ measured ] surface pressure, %s against %s: max |dp| = %.3f Pa\n",
+              std::string(kernel_names[0].second).c_str(),
+              std::string(kernel_names[1].second).c_str(), max_diff);
   EXPECT_GT(max_diff, 1.0);  // the kernels are told apart
 }
 
@@ -100,6 +101,20 @@ TEST(KernelChoice, EveryYamlKernelNameIsASolverKernel) {
     EXPECT_EQ(kernel_name(run.solver->options().kernel), name);
   }
   EXPECT_EQ(enum_names<KernelKind>().size(), kernel_names.size());
+}
+
+TEST(KernelChoice, EveryYamlViscosityNameIsASolverModel) {
+  for (const std::string& name : enum_names<ViscosityModel>()) {
+    test::CoupledRun<2> run(kScene, {"scheme.viscosity.model=" + name});
+    int found = 0;
+    for (const auto& [type, solver_name] : viscosity_names) {
+      if (solver_name != name) continue;
+      ++found;
+      EXPECT_EQ(run.solver->options().viscosity, type) << name;
+    }
+    EXPECT_EQ(found, 1) << name;
+  }
+  EXPECT_EQ(enum_names<ViscosityModel>().size(), viscosity_names.size());
 }
 
 }  // namespace

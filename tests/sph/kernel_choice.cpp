@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "sph/fluid_solver.h"
 #include "sph/kernel_dispatch.h"
@@ -165,16 +166,18 @@ TEST(KernelUsers, PressureProbeInterpolatesWithTheScenesKernel) {
   ProbeSpec<2> spec;
   spec.kind = ProbeKind::Pressure;
   spec.at = Vec<2>(0.1234, 0.0871);
-  const Real by_cubic = interpolated_pressure(ps, spec.at, CubicSpline<2>(kH));
-  const Real by_wendland = interpolated_pressure(ps, spec.at, WendlandC2<2>(kH));
+  std::vector<Real> by_kernel;
   for (const auto& [type, name] : kernel_names) {
+    const Real expected = with_kernel<2>(
+        type, kH, [&](const auto& k) { return interpolated_pressure(ps, spec.at, k); });
     const Real probe = make_probe<2>(spec, type, kH, kDp)->measure(ps, grid);
-    const Real expected = type == KernelType::CubicSpline ? by_cubic : by_wendland;
     EXPECT_NEAR(probe, expected, 1e-12 * std::abs(expected)) << name;
+    std::printf("[ measured ] probe pressure with %s: %.6f Pa\n", std::string(name).c_str(), probe);
+    by_kernel.push_back(expected);
   }
-  std::printf("[ measured ] probe pressure: cubic spline %.6f Pa, Wendland C2 %.6f Pa\n", by_cubic,
-              by_wendland);
-  EXPECT_GT(std::abs(by_cubic - by_wendland), 0.1);  // the kernels are told apart
+  for (std::size_t a = 0; a < by_kernel.size(); ++a)  // the kernels are told apart
+    for (std::size_t b = a + 1; b < by_kernel.size(); ++b)
+      EXPECT_GT(std::abs(by_kernel[a] - by_kernel[b]), 0.1) << a << " " << b;
   // Before the dispatch, an unlisted value silently built a Wendland probe.
   EXPECT_THROW(make_probe<2>(spec, kUnlisted, kH, kDp), std::invalid_argument);
 }
