@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -24,7 +25,9 @@ else()
   set(FLOATSPH_YAML yaml-cpp)
 endif()
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# -Werror=switch: a switch over an enum must name every value (no `default:`),
+# so a new value cannot silently act as an old one.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Werror=switch)
 include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(sph)

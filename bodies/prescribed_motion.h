@@ -13,9 +13,12 @@
 
 namespace floatsph {
 
+// How the centre of mass moves (also the scene's `prescribed.type`).
+enum class PrescribedKind { ConstantVelocity, Sinusoid, VelocityTable };
+
 class PrescribedMotion {
  public:
-  enum class Kind { ConstantVelocity, Sinusoid, VelocityTable };
+  using Kind = PrescribedKind;
 
   PrescribedMotion();  // at rest (constant zero velocity)
 

@@ -119,9 +119,12 @@ bool Shape::is_2d() const {
     case ShapeKind::Wedge2d:
     case ShapeKind::Polygon2d:
       return true;
-    default:
+    case ShapeKind::Box3d:
+    case ShapeKind::Sphere:
+    case ShapeKind::Cylinder:
       return false;
   }
+  return false;
 }
 
 Real Shape::measure() const {

@@ -1,3 +1,3 @@
 file(GLOB FLOATSPH_CONFIGS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(floatsph_configs STATIC ${FLOATSPH_CONFIGS_SOURCES})
-target_link_libraries(floatsph_configs PUBLIC Eigen3::Eigen ${FLOATSPH_YAML})
+target_link_libraries(floatsph_configs PUBLIC Eigen3::Eigen ${FLOATSPH_YAML} nlohmann_json::nlohmann_json)

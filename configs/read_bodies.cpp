@@ -50,21 +50,21 @@ void read_shell(const Field& field, ShellConfig& s) {
 }
 
 void read_motion(const MapReader& m, BodyConfig& b, int dimension) {
-  b.motion = m.choice("motion", MotionChoice::Free);
+  b.motion = m.choice("motion", MotionKind::Free);
   if (auto f = m.find("velocity")) b.velocity = f->point(dimension);
   if (auto f = m.find("angular_velocity"))
     b.angular_velocity = read_angular_velocity(*f, dimension);
   if (auto f = m.find("prescribed")) b.prescribed = read_prescribed(*f, dimension);
 
   const bool moving = b.velocity.norm() > 0 || b.angular_velocity.norm() > 0;
-  if (b.motion == MotionChoice::Fixed && moving) {
+  if (b.motion == MotionKind::Fixed && moving) {
     (m.has("velocity") ? m.at("velocity") : m.at("angular_velocity"))
         .fail("a fixed body does not move; use motion: prescribed");
   }
-  if (b.motion == MotionChoice::Prescribed && b.prescribed.type == PrescribedType::Table) {
+  if (b.motion == MotionKind::Prescribed && b.prescribed.type == PrescribedKind::VelocityTable) {
     m.forbid("velocity", "comes from the prescribed table; leave it out");
   }
-  if (b.motion == MotionChoice::Prescribed && b.prescribed.type == PrescribedType::Sinusoid) {
+  if (b.motion == MotionKind::Prescribed && b.prescribed.type == PrescribedKind::Sinusoid) {
     m.forbid("velocity", "comes from the sinusoid's amplitude and period; leave it out");
   }
   b.dofs = m.has("dofs") ? read_dofs(m.at("dofs"), dimension) : default_dofs(dimension);

@@ -69,12 +69,12 @@ Mat3 read_inertia(const Field& field, int dimension) {
 PrescribedMotionConfig read_prescribed(const Field& field, int dimension) {
   MapReader m(field, {"type", "amplitude", "period", "phase", "table"});
   PrescribedMotionConfig p;
-  p.type = m.choice("type", PrescribedType::Constant);
+  p.type = m.choice("type", PrescribedKind::ConstantVelocity);
   switch (p.type) {
-    case PrescribedType::Constant:
+    case PrescribedKind::ConstantVelocity:
       m.only({"type"}, "a constant prescribed motion (it uses the body's velocity)");
       break;
-    case PrescribedType::Sinusoid: {
+    case PrescribedKind::Sinusoid: {
       m.only({"type", "amplitude", "period", "phase"}, "a sinusoid prescribed motion");
       p.amplitude = m.required("amplitude").point(dimension);
       const Field period = m.required("period");
@@ -83,7 +83,7 @@ PrescribedMotionConfig read_prescribed(const Field& field, int dimension) {
       p.phase = m.real("phase", 0);
       break;
     }
-    case PrescribedType::Table: {
+    case PrescribedKind::VelocityTable: {
       m.only({"type", "table"}, "a table prescribed motion");
       const Field table = m.required("table");
       const std::string form = dimension == 2 ? "[t, vx, vz]" : "[t, vx, vy, vz]";

@@ -28,11 +28,11 @@ MooringConfig read_mooring(const Field& field, int dimension, std::size_t index)
   c.body = m.required("body").text();
   c.anchor = m.required("anchor").point(dimension);
   c.fairlead = m.required("fairlead").point(dimension);
-  c.law = m.choice("law", MooringLawChoice::Bilinear);
+  c.law = m.choice("law", MooringLaw::Bilinear);
   const Field k1 = m.required("k1");
   c.k1 = k1.real();
   k1.require(c.k1 >= 0, "must be >= 0");
-  if (c.law == MooringLawChoice::Linear) {
+  if (c.law == MooringLaw::Linear) {
     m.only(
         {"name", "body", "anchor", "fairlead", "law", "k1", "rest_length", "damping", "two_sided"},
         "a linear mooring");

@@ -24,18 +24,18 @@ int read_direction(const Field& f) {
 ProbeConfig read_probe(const Field& field, int dimension, std::size_t index) {
   MapReader m(field, {"name", "type", "at", "x", "y", "axis", "direction"});
   ProbeConfig p;
-  p.type = m.required("type").choice<ProbeType>();
+  p.type = m.required("type").choice<ProbeKind>();
   const std::string type(enum_name(p.type));
   p.name = m.text("name", type + "_" + std::to_string(index));
   if (auto f = m.find("name"))
     f->require(!p.name.empty() && p.name != "t", "must be a non-empty name other than 't'");
 
   switch (p.type) {
-    case ProbeType::Pressure:
+    case ProbeKind::Pressure:
       m.only({"name", "type", "at"}, "a pressure probe");
       p.at = m.required("at").point(dimension);
       break;
-    case ProbeType::Elevation:
+    case ProbeKind::Elevation:
       if (dimension == 2) {
         m.only({"name", "type", "x"}, "a 2D elevation probe");
         p.at.x() = m.required("x").real();
@@ -54,13 +54,13 @@ ProbeConfig read_probe(const Field& field, int dimension, std::size_t index) {
         }
       }
       break;
-    case ProbeType::Front:
+    case ProbeKind::Front:
       m.only({"name", "type", "axis", "direction"}, "a front probe");
       p.axis = m.has("axis") ? read_axis(m.at("axis"), dimension) : 0;
       p.direction = m.has("direction") ? read_direction(m.at("direction")) : 1;
       break;
-    case ProbeType::KineticEnergy:
-    case ProbeType::Mass:
+    case ProbeKind::KineticEnergy:
+    case ProbeKind::Mass:
       m.only({"name", "type"}, "a " + type + " probe");
       break;
   }

@@ -82,57 +82,19 @@ struct DomainConfig {
   Real bounds_margin = 0;
 };
 
-struct ViscosityConfig {
-  ViscosityModel model = ViscosityModel::Artificial;
-  Real alpha = 0.01;     // artificial viscosity coefficient
-  Real boundary_factor = 1.0;  // viscous terms of fluid-solid pairs scaled by this
-  Real nu = 1e-6;        // kinematic viscosity (laminar, laminar_sps), m^2/s
-  Real sps_cs = 0.12;    // Smagorinsky constant
-  Real sps_ci = 0.0066;  // SPS isotropic constant C_I
-};
-
-struct DensityDiffusionConfig {
-  DensityDiffusionModel model = DensityDiffusionModel::Fourtakas;
-  Real delta = 0.1;
-};
-
-struct XsphConfig {
-  bool enabled = false;
-  Real epsilon = 0.5;
-};
-
-struct TensileCorrectionConfig {
-  bool enabled = false;
-  Real epsilon = 0.2;
-};
-
-// Particle shifting (Lind et al. 2012, D = A h |v| dt after Skillen et al. 2013).
-struct ShiftingConfig {
-  bool enabled = false;
-  Real coefficient = 2.0;         // A
-  Real surface_threshold =
-      1.5;  // div r below this = free surface; the presets give dimension - 0.5
-};
-
-// Filled first from the preset, then overridden key by key.
-struct SchemeConfig {
+// The scheme section: the solver's settings (sph/scheme_options.h, handed
+// over whole) and the scene-only ones. Filled first from the preset, then
+// overridden key by key; every key is declared once in
+// configs/scene_options.cpp. Particle shifting (shifting, shifting_settings):
+// Lind et al. 2012, D = A h |v| dt after Skillen et al. 2013.
+struct SchemeConfig : SchemeSettings {
   Preset preset = Preset::Modern;
-  KernelKind kernel = KernelKind::WendlandC2;
   Real h_over_dp = 1.5;  // h = h_over_dp * dp; YAML `coefh` c gives c * sqrt(dimension)
-  ViscosityConfig viscosity;
-  DensityDiffusionConfig density_diffusion;
-  BoundaryKind boundary = BoundaryKind::Dbc;
-  IntegratorKind integrator = IntegratorKind::Symplectic;
-  Real cfl = 0.2;
-  XsphConfig xsph;
-  int shepard_every = 0;  // Shepard density filter every N steps; 0 = off
-  TensileCorrectionConfig tensile_correction;
-  ShiftingConfig shifting;
 };
 
 struct ProbeConfig {
   std::string name;  // probes.csv column
-  ProbeType type = ProbeType::Pressure;
+  ProbeKind type = ProbeKind::Pressure;
   // pressure: the point. elevation: the vertical line at x = at.x() (and in
   // 3D y = at.y()); at.z() is 0 and unused. front, kinetic_energy, mass: unused.
   Vec3 at = Vec3::Zero();
@@ -175,7 +137,7 @@ struct VelocitySample {
 //   (BodyConfig::velocity is zero: the loader refuses one).
 // table: velocity from `table` (BodyConfig::velocity is zero).
 struct PrescribedMotionConfig {
-  PrescribedType type = PrescribedType::Constant;
+  PrescribedKind type = PrescribedKind::ConstantVelocity;
   Vec3 amplitude = Vec3::Zero();  // m
   Real period = 0;                // s
   Real phase = 0;                 // rad
@@ -194,7 +156,7 @@ struct ContactConfig {
 
 struct ShellConfig {
   // Default: lattice for the paper preset, surface for modern.
-  ShellPlacementKind placement = ShellPlacementKind::Surface;
+  ShellLayout placement = ShellLayout::Surface;
   int layers = 0;  // resolved like the tank's
 };
 
@@ -214,7 +176,7 @@ struct BodyConfig {
   // About the centre of mass, body axes. Only when given: 2D gives I_yy per
   // metre (stored at (1,1), the rest zero); 3D a full symmetric matrix.
   std::optional<Mat3> inertia;
-  MotionChoice motion = MotionChoice::Free;
+  MotionKind motion = MotionKind::Free;
   Vec3 velocity = Vec3::Zero();          // initial (free) or constant part (prescribed)
   Vec3 angular_velocity = Vec3::Zero();  // world, rad/s
   PrescribedMotionConfig prescribed;
@@ -231,7 +193,7 @@ struct MooringConfig {
   std::string body;
   Vec3 anchor = Vec3::Zero();    // world
   Vec3 fairlead = Vec3::Zero();  // on the body, in its shape coordinates
-  MooringLawChoice law = MooringLawChoice::Bilinear;
+  MooringLaw law = MooringLaw::Bilinear;
   Real k1 = 0, k2 = 0, d1 = 0;  // N/m (per metre of depth in 2D), m
   Real rest_length = 0;
   Real damping = 0;  // N s/m along the line
@@ -253,9 +215,9 @@ struct JointConfig {
 };
 
 struct CouplingConfig {
-  int interval_steps = 1;                     // fluid steps per body advance (paper preset: 10)
-  ForceMethod force = ForceMethod::Pairwise;  // paper preset: pressure_integration
-  int body_substeps = 1;                      // body-engine steps per coupling interval
+  int interval_steps = 1;                       // fluid steps per body advance (paper preset: 10)
+  WrenchMethod force = WrenchMethod::Pairwise;  // paper preset: pressure_integration
+  int body_substeps = 1;                        // body-engine steps per coupling interval
   BodyEngineKind engine = BodyEngineKind::Bullet;
 };
 

@@ -27,18 +27,18 @@ Real largest_start_speed(const SceneConfig& scene) {
   Real speed = 0;
   for (const auto& block : scene.fluid.blocks) speed = std::max(speed, block.velocity.norm());
   for (const auto& body : scene.bodies) {
-    if (body.motion == MotionChoice::Fixed) continue;
+    if (body.motion == MotionKind::Fixed) continue;
     const Real reach = body_reach(body);
     Real v = body.velocity.norm() + body.angular_velocity.norm() * reach;
     const auto& p = body.prescribed;
-    if (body.motion == MotionChoice::Prescribed && p.type == PrescribedType::Sinusoid) {
+    if (body.motion == MotionKind::Prescribed && p.type == PrescribedKind::Sinusoid) {
       v += 2 * std::numbers::pi_v<Real> / p.period * p.amplitude.norm();
     }
-    if (body.motion == MotionChoice::Prescribed && p.type == PrescribedType::Table) {
+    if (body.motion == MotionKind::Prescribed && p.type == PrescribedKind::VelocityTable) {
       for (const auto& row : p.table)
         v = std::max(v, row.velocity.norm() + body.angular_velocity.norm() * reach);
     }
-    if (body.motion == MotionChoice::Free) {
+    if (body.motion == MotionKind::Free) {
       // A body above the water falls onto it.
       const Real drop = std::max<Real>(body.position.z() - fluid_top(scene), 0);
       v = std::max(v, std::sqrt(body.velocity.squaredNorm() + 2 * scene.gravity.norm() * drop));

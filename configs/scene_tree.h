@@ -1,10 +1,14 @@
-// SceneConfig -> OutValue tree with the YAML key names, for the writers.
+// SceneConfig -> an ordered JSON tree with the YAML key names, for the writers.
 #pragma once
 
-#include "configs/out_value.h"
+#include <nlohmann/json.hpp>
+
 #include "configs/scene_config.h"
 
 namespace floatsph {
+
+// Keys keep the order they are added in.
+using SceneJson = nlohmann::ordered_json;
 
 enum class TreeMode {
   // Everything, derived values included (sound_speed_auto, coefh,
@@ -14,6 +18,6 @@ enum class TreeMode {
   Reloadable,
 };
 
-OutValue scene_tree(const SceneConfig& scene, TreeMode mode);
+SceneJson scene_tree(const SceneConfig& scene, TreeMode mode);
 
 }  // namespace floatsph

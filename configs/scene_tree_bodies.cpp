@@ -1,141 +1,168 @@
-// Bodies, moorings and joints as OutValue trees.
+// Bodies, moorings and joints as JSON trees.
 #include "configs/tree_helpers.h"
 
 namespace floatsph::tree {
 namespace {
 
-OutValue shape_tree(const ShapeConfig& s, const Ctx& c) {
-  OutValue out = OutValue::map().add("type", choice(s.type));
+SceneJson shape_tree(const ShapeConfig& s, const Ctx& c) {
+  SceneJson out = SceneJson::object();
+  out["type"] = choice(s.type);
   switch (s.type) {
     case ShapeType::Box:
-      out.add("size", vec(s.size, c));
+      out["size"] = vec(s.size, c);
       break;
     case ShapeType::Circle:
     case ShapeType::Sphere:
-      out.add("radius", num(s.radius));
+      out["radius"] = num(s.radius);
       break;
     case ShapeType::Cylinder:
-      out.add("radius", num(s.radius)).add("length", num(s.length));
+      out["radius"] = num(s.radius);
+      out["length"] = num(s.length);
       break;
     case ShapeType::Wedge:
-      out.add("breadth", num(s.breadth)).add("deadrise_deg", num(s.deadrise_deg));
+      out["breadth"] = num(s.breadth);
+      out["deadrise_deg"] = num(s.deadrise_deg);
       break;
     case ShapeType::Polygon:
-      out.add("points", points(s.points, c));
+      out["points"] = points(s.points, c);
       break;
   }
   return out;
 }
 
-OutValue quaternion_tree(const Quat& q) {
-  OutValue wxyz =
-      OutValue::list().push(num(q.w())).push(num(q.x())).push(num(q.y())).push(num(q.z()));
-  return OutValue::map().add("quaternion", std::move(wxyz));
+SceneJson quaternion_tree(const Quat& q) {
+  SceneJson out = SceneJson::object();
+  out["quaternion"] = SceneJson::array({num(q.w()), num(q.x()), num(q.y()), num(q.z())});
+  return out;
 }
 
-OutValue inertia_tree(const Mat3& m, const Ctx& c) {
+SceneJson inertia_tree(const Mat3& m, const Ctx& c) {
   if (c.dim == 2) return num(m(1, 1));
-  OutValue rows = OutValue::list();
-  for (int i = 0; i < 3; ++i) rows.push(vec3(m.row(i).transpose()));
+  SceneJson rows = SceneJson::array();
+  for (int i = 0; i < 3; ++i) rows.push_back(vec3(m.row(i).transpose()));
   return rows;
 }
 
-OutValue prescribed_tree(const PrescribedMotionConfig& p, const Ctx& c) {
-  OutValue out = OutValue::map().add("type", choice(p.type));
-  if (p.type == PrescribedType::Sinusoid) {
-    out.add("amplitude", vec(p.amplitude, c))
-        .add("period", num(p.period))
-        .add("phase", num(p.phase));
-  } else if (p.type == PrescribedType::Table) {
-    OutValue rows = OutValue::list();
-    for (const auto& r : p.table) {
-      OutValue row = OutValue::list().push(num(r.t));
-      const OutValue velocity = vec(r.velocity, c);
-      for (const auto& v : velocity.items()) row.push(v);
-      rows.push(std::move(row));
+SceneJson prescribed_tree(const PrescribedMotionConfig& p, const Ctx& c) {
+  SceneJson out = SceneJson::object();
+  out["type"] = choice(p.type);
+  switch (p.type) {
+    case PrescribedKind::ConstantVelocity:
+      break;
+    case PrescribedKind::Sinusoid:
+      out["amplitude"] = vec(p.amplitude, c);
+      out["period"] = num(p.period);
+      out["phase"] = num(p.phase);
+      break;
+    case PrescribedKind::VelocityTable: {
+      SceneJson rows = SceneJson::array();
+      for (const auto& r : p.table) {
+        SceneJson row = SceneJson::array({num(r.t)});
+        for (const auto& v : vec(r.velocity, c)) row.push_back(v);
+        rows.push_back(std::move(row));
+      }
+      out["table"] = std::move(rows);
+      break;
     }
-    out.add("table", std::move(rows));
   }
   return out;
 }
 
-OutValue dofs_tree(const DofMask& d, const Ctx& c) {
-  OutValue out = OutValue::list();
+SceneJson dofs_tree(const DofMask& d, const Ctx& c) {
+  SceneJson out = SceneJson::array();
   const bool flags[] = {d.x, d.y, d.z, d.rx, d.ry, d.rz};
   const char* names[] = {"x", "y", "z", "rx", "ry", "rz"};
   for (int i = 0; i < 6; ++i) {
     const bool in_plane = i == 0 || i == 2 || i == 4;
-    if (flags[i] && (c.dim == 3 || in_plane)) out.push(txt(names[i]));
+    if (flags[i] && (c.dim == 3 || in_plane)) out.push_back(names[i]);
   }
   return out;
 }
 
-OutValue body_tree(const BodyConfig& b, const Ctx& c) {
-  OutValue out = OutValue::map();
-  out.add("name", txt(b.name))
-      .add("shape", shape_tree(b.shape, c))
-      .add("position", vec(b.position, c));
+SceneJson body_tree(const BodyConfig& b, const Ctx& c) {
+  SceneJson out = SceneJson::object();
+  out["name"] = b.name;
+  out["shape"] = shape_tree(b.shape, c);
+  out["position"] = vec(b.position, c);
   if (c.dim == 2) {
-    out.add("angle_deg", num(b.angle_deg));
-    if (c.resolved) out.add("orientation", quaternion_tree(b.orientation));
+    out["angle_deg"] = num(b.angle_deg);
+    if (c.resolved) out["orientation"] = quaternion_tree(b.orientation);
   } else {
-    out.add("orientation", quaternion_tree(b.orientation));
+    out["orientation"] = quaternion_tree(b.orientation);
   }
-  if (c.resolved || !b.mass_given) out.add("density", num(b.density));
-  if (c.resolved || b.mass_given) out.add("mass", num(b.mass));
-  if (c.resolved) out.add("mass_given", flag(b.mass_given));
-  if (c.resolved || b.center_of_mass_given) out.add("center_of_mass", vec(b.center_of_mass, c));
-  if (c.resolved) out.add("center_of_mass_given", flag(b.center_of_mass_given));
-  if (b.inertia) out.add("inertia", inertia_tree(*b.inertia, c));
-  out.add("motion", choice(b.motion));
+  if (c.resolved || !b.mass_given) out["density"] = num(b.density);
+  if (c.resolved || b.mass_given) out["mass"] = num(b.mass);
+  if (c.resolved) out["mass_given"] = b.mass_given;
+  if (c.resolved || b.center_of_mass_given) out["center_of_mass"] = vec(b.center_of_mass, c);
+  if (c.resolved) out["center_of_mass_given"] = b.center_of_mass_given;
+  if (b.inertia) out["inertia"] = inertia_tree(*b.inertia, c);
+  out["motion"] = choice(b.motion);
   const bool no_velocity_key =
-      b.motion == MotionChoice::Prescribed && b.prescribed.type != PrescribedType::Constant;
-  if (c.resolved || !no_velocity_key) out.add("velocity", vec(b.velocity, c));
-  out.add("angular_velocity", angular(b.angular_velocity, c));
-  out.add("prescribed", prescribed_tree(b.prescribed, c));
-  out.add("dofs", dofs_tree(b.dofs, c));
-  out.add("contact", OutValue::map()
-                         .add("restitution", num(b.contact.restitution))
-                         .add("friction", num(b.contact.friction)));
-  out.add("shell", OutValue::map()
-                       .add("placement", choice(b.shell.placement))
-                       .add("layers", count(b.shell.layers)));
+      b.motion == MotionKind::Prescribed && b.prescribed.type != PrescribedKind::ConstantVelocity;
+  if (c.resolved || !no_velocity_key) out["velocity"] = vec(b.velocity, c);
+  out["angular_velocity"] = angular(b.angular_velocity, c);
+  out["prescribed"] = prescribed_tree(b.prescribed, c);
+  out["dofs"] = dofs_tree(b.dofs, c);
+  SceneJson contact = SceneJson::object();
+  contact["restitution"] = num(b.contact.restitution);
+  contact["friction"] = num(b.contact.friction);
+  out["contact"] = std::move(contact);
+  SceneJson shell = SceneJson::object();
+  shell["placement"] = choice(b.shell.placement);
+  shell["layers"] = b.shell.layers;
+  out["shell"] = std::move(shell);
   return out;
 }
 
 }  // namespace
 
-OutValue bodies_tree(const SceneConfig& s, const Ctx& c) {
-  OutValue out = OutValue::list();
-  for (const auto& b : s.bodies) out.push(body_tree(b, c));
+SceneJson bodies_tree(const SceneConfig& s, const Ctx& c) {
+  SceneJson out = SceneJson::array();
+  for (const auto& b : s.bodies) out.push_back(body_tree(b, c));
   return out;
 }
 
-OutValue moorings_tree(const SceneConfig& s, const Ctx& c) {
-  OutValue out = OutValue::list();
+SceneJson moorings_tree(const SceneConfig& s, const Ctx& c) {
+  SceneJson out = SceneJson::array();
   for (const auto& m : s.moorings) {
-    OutValue line = OutValue::map();
-    line.add("name", txt(m.name)).add("body", txt(m.body));
-    line.add("anchor", vec(m.anchor, c)).add("fairlead", vec(m.fairlead, c));
-    line.add("law", choice(m.law)).add("k1", num(m.k1));
-    if (m.law != MooringLawChoice::Linear) line.add("k2", num(m.k2)).add("d1", num(m.d1));
-    line.add("rest_length", num(m.rest_length)).add("damping", num(m.damping));
-    line.add("two_sided", flag(m.two_sided));
-    out.push(std::move(line));
+    SceneJson line = SceneJson::object();
+    line["name"] = m.name;
+    line["body"] = m.body;
+    line["anchor"] = vec(m.anchor, c);
+    line["fairlead"] = vec(m.fairlead, c);
+    line["law"] = choice(m.law);
+    line["k1"] = num(m.k1);
+    switch (m.law) {
+      case MooringLaw::Study:
+      case MooringLaw::Bilinear:
+        line["k2"] = num(m.k2);
+        line["d1"] = num(m.d1);
+        break;
+      case MooringLaw::Linear:
+        break;
+    }
+    line["rest_length"] = num(m.rest_length);
+    line["damping"] = num(m.damping);
+    line["two_sided"] = m.two_sided;
+    out.push_back(std::move(line));
   }
   return out;
 }
 
-OutValue joints_tree(const SceneConfig& s, const Ctx& c) {
-  OutValue out = OutValue::list();
+SceneJson joints_tree(const SceneConfig& s, const Ctx& c) {
+  SceneJson out = SceneJson::array();
   for (const auto& j : s.joints) {
-    OutValue joint = OutValue::map();
-    joint.add("name", txt(j.name)).add("type", choice(j.type));
-    joint.add("body", txt(j.body)).add("other", txt(j.other)).add("pivot", vec(j.pivot, c));
-    if (c.dim == 3) joint.add("axis", vec3(j.axis));
-    joint.add("stiffness", num(j.stiffness)).add("damping", num(j.damping));
-    joint.add("rest_angle_deg", num(j.rest_angle_deg));
-    out.push(std::move(joint));
+    SceneJson joint = SceneJson::object();
+    joint["name"] = j.name;
+    joint["type"] = choice(j.type);
+    joint["body"] = j.body;
+    joint["other"] = j.other;
+    joint["pivot"] = vec(j.pivot, c);
+    if (c.dim == 3) joint["axis"] = vec3(j.axis);
+    joint["stiffness"] = num(j.stiffness);
+    joint["damping"] = num(j.damping);
+    joint["rest_angle_deg"] = num(j.rest_angle_deg);
+    out.push_back(std::move(joint));
   }
   return out;
 }

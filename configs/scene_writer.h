@@ -4,6 +4,7 @@
 #include <string>
 
 #include "configs/scene_config.h"
+#include "configs/scene_tree.h"
 
 namespace floatsph {
 
@@ -12,6 +13,8 @@ namespace floatsph {
 // fluid.sound_speed_auto, scheme.coefh, scheme.smoothing_length, each body's
 // mass and density, orientation quaternion; source_file and overrides).
 // This is the "scene" object of summary.json.
+SceneJson scene_json(const SceneConfig& scene);
+// The same, as indented JSON text.
 std::string scene_to_json(const SceneConfig& scene);
 
 // The resolved scene as YAML that load_scene reads back to the same scene.

@@ -20,6 +20,6 @@ SchemeConfig scheme_preset(Preset preset, int dimension);
 CouplingConfig coupling_preset(Preset preset);
 
 // modern: surface; paper: lattice (the study's choice).
-ShellPlacementKind shell_placement_preset(Preset preset);
+ShellLayout shell_placement_preset(Preset preset);
 
 }  // namespace floatsph

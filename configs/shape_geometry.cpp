@@ -112,9 +112,13 @@ Vec3 shape_centroid(const ShapeConfig& s) {
       return polygon_centroid(wedge_points(s.breadth, s.deadrise_deg));
     case ShapeType::Polygon:
       return polygon_centroid(s.points);
-    default:
+    case ShapeType::Box:
+    case ShapeType::Circle:
+    case ShapeType::Sphere:
+    case ShapeType::Cylinder:
       return Vec3::Zero();
   }
+  return Vec3::Zero();
 }
 
 Quat orientation_from_angle_deg(Real angle_deg) {

@@ -1,12 +1,13 @@
 // Small builders shared by scene_tree*.cpp. Internal to configs/.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "configs/out_value.h"
 #include "configs/scene_config.h"
+#include "configs/scene_tree.h"
 
 namespace floatsph::tree {
 
@@ -15,50 +16,48 @@ struct Ctx {
   bool resolved;  // TreeMode::Resolved
 };
 
-inline OutValue num(Real v) {
-  return OutValue::number(v);
+// A finite number (no "-0"); null otherwise.
+inline SceneJson num(Real v) {
+  if (!std::isfinite(v)) return nullptr;
+  return v == 0 ? 0.0 : v;
 }
-inline OutValue txt(std::string_view v) {
-  return OutValue::text(std::string(v));
-}
-inline OutValue flag(bool v) {
-  return OutValue::boolean(v);
-}
-inline OutValue count(long long v) {
-  return OutValue::integer(v);
+inline SceneJson txt(std::string_view v) {
+  return std::string(v);
 }
 
 template <class E>
-OutValue choice(E v) {
+SceneJson choice(E v) {
   return txt(enum_name(v));
 }
 
 // [x, z] in 2D, [x, y, z] in 3D.
-inline OutValue vec(const Vec3& v, const Ctx& c) {
-  OutValue out = OutValue::list();
-  out.push(num(v.x()));
-  if (c.dim == 3) out.push(num(v.y()));
-  out.push(num(v.z()));
+inline SceneJson vec(const Vec3& v, const Ctx& c) {
+  SceneJson out = SceneJson::array();
+  out.push_back(num(v.x()));
+  if (c.dim == 3) out.push_back(num(v.y()));
+  out.push_back(num(v.z()));
   return out;
 }
 
-inline OutValue vec3(const Vec3& v) {
-  return OutValue::list().push(num(v.x())).push(num(v.y())).push(num(v.z()));
+inline SceneJson vec3(const Vec3& v) {
+  return SceneJson::array({num(v.x()), num(v.y()), num(v.z())});
 }
 
-inline OutValue points(const std::vector<Vec3>& pts, const Ctx& c) {
-  OutValue out = OutValue::list();
-  for (const auto& p : pts) out.push(vec(p, c));
+inline SceneJson points(const std::vector<Vec3>& pts, const Ctx& c) {
+  SceneJson out = SceneJson::array();
+  for (const auto& p : pts) out.push_back(vec(p, c));
   return out;
 }
 
 // 2D: the counter-clockwise rate w of (0, -w, 0); 3D: the vector.
-inline OutValue angular(const Vec3& w, const Ctx& c) {
+inline SceneJson angular(const Vec3& w, const Ctx& c) {
   return c.dim == 2 ? num(-w.y()) : vec3(w);
 }
 
-OutValue bodies_tree(const SceneConfig& scene, const Ctx& c);
-OutValue moorings_tree(const SceneConfig& scene, const Ctx& c);
-OutValue joints_tree(const SceneConfig& scene, const Ctx& c);
+SceneJson bodies_tree(const SceneConfig& scene, const Ctx& c);
+SceneJson moorings_tree(const SceneConfig& scene, const Ctx& c);
+SceneJson joints_tree(const SceneConfig& scene, const Ctx& c);
+// The Group row `key` of the option table (configs/scene_options.h).
+SceneJson options_tree(const SceneConfig& scene, std::string_view key, const Ctx& c);
 
 }  // namespace floatsph::tree

@@ -90,14 +90,22 @@ void check_probes(const SceneConfig& s, const SourceMap& src) {
     const std::string path = "probes[" + std::to_string(i) + "]";
     std::string out;
     std::string key = path;
-    if (p.type == ProbeType::Pressure) {
-      out = outside_tank(s, p.at, p.at, tol, false);
-      key = path + ".at";
-    } else if (p.type == ProbeType::Elevation) {
-      Vec3 at = p.at;  // the vertical coordinate does not matter here
-      at.z() = s.domain.tank.min.z();
-      out = outside_tank(s, at, at, tol, false);
-      key = path + ".x";
+    switch (p.type) {
+      case ProbeKind::Pressure:
+        out = outside_tank(s, p.at, p.at, tol, false);
+        key = path + ".at";
+        break;
+      case ProbeKind::Elevation: {
+        Vec3 at = p.at;  // the vertical coordinate does not matter here
+        at.z() = s.domain.tank.min.z();
+        out = outside_tank(s, at, at, tol, false);
+        key = path + ".x";
+        break;
+      }
+      case ProbeKind::Front:
+      case ProbeKind::KineticEnergy:
+      case ProbeKind::Mass:
+        break;  // no point of their own
     }
     if (!out.empty()) {
       src.fail(key, "probe '" + p.name + "' is outside the domain (" + out +

@@ -40,11 +40,11 @@ Shape shape_from(const ShapeConfig& c, int dim) {
 PrescribedMotion motion_from(const BodyConfig& b) {
   const auto& p = b.prescribed;
   switch (p.type) {
-    case PrescribedType::Constant:
+    case PrescribedKind::ConstantVelocity:
       return PrescribedMotion::constant_velocity(b.velocity, b.angular_velocity);
-    case PrescribedType::Sinusoid:
+    case PrescribedKind::Sinusoid:
       return PrescribedMotion::sinusoid(p.amplitude, p.period, p.phase, b.angular_velocity);
-    case PrescribedType::Table: {
+    case PrescribedKind::VelocityTable: {
       std::vector<Real> t;
       std::vector<Vec3> v;
       for (const auto& row : p.table) t.push_back(row.t), v.push_back(row.velocity);
@@ -65,9 +65,7 @@ BodyDescription description_from(const SceneConfig& s, const BodyConfig& b) {
   if (b.inertia) d.inertia = *b.inertia;
   d.position = b.position;
   d.orientation = b.orientation;
-  d.motion = b.motion == MotionChoice::Fixed       ? MotionKind::Fixed
-             : b.motion == MotionChoice::Prescribed ? MotionKind::Prescribed
-                                                    : MotionKind::Free;
+  d.motion = b.motion;
   if (d.motion == MotionKind::Prescribed) d.prescribed = motion_from(b);
   d.initial_linear_velocity = b.velocity;
   d.initial_angular_velocity = b.angular_velocity;
@@ -90,9 +88,7 @@ MooringLine mooring_from(const MooringConfig& m, int body) {
   l.body = body;
   l.anchor = m.anchor;
   l.fairlead = m.fairlead;
-  l.law = m.law == MooringLawChoice::Study      ? MooringLaw::Study
-          : m.law == MooringLawChoice::Bilinear ? MooringLaw::Bilinear
-                                                : MooringLaw::Linear;
+  l.law = m.law;
   l.k1 = m.k1, l.k2 = m.k2, l.d1 = m.d1;
   l.rest_length = m.rest_length;
   l.damping = m.damping;
@@ -194,7 +190,7 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
     }
     names.push_back(b.name);
     ShellPlacement p;
-    p.layout = b.shell.placement == ShellPlacementKind::Lattice ? ShellLayout::Lattice : ShellLayout::Surface;
+    p.layout = b.shell.placement;
     p.dp = o.dp;
     p.layers = b.shell.layers > 0 ? b.shell.layers : layers_for_support(o.h, o.dp);
     p.lattice_origin = s.domain.tank.min;
@@ -282,11 +278,8 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
       throw ConfigError(s.source_file, 0, "joints." + j.name, e.what());
     }
   }
-  const WrenchMethod method = s.coupling.force == ForceMethod::Pairwise
-                                  ? WrenchMethod::Pairwise
-                                  : WrenchMethod::PressureIntegration;
   CouplingSettings cs;
-  cs.method = method;
+  cs.method = s.coupling.force;
   cs.interval_steps = s.coupling.interval_steps;
   cs.body_substeps = s.coupling.body_substeps;
   cs.rho0 = o.rho0;

@@ -119,10 +119,14 @@ void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c,
 BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,
                       const Eigen::Quaterniond& R, const ShellPlacement& p) {
   BodyShell s;
-  if (p.layout == ShellLayout::Surface)
-    surface_shell(shape, com, p, s);
-  else
-    lattice_shell(shape, com, c, R, p, s);
+  switch (p.layout) {
+    case ShellLayout::Surface:
+      surface_shell(shape, com, p, s);
+      break;
+    case ShellLayout::Lattice:
+      lattice_shell(shape, com, c, R, p, s);
+      break;
+  }
   // Surface elements. A closed surface has sum a n = 0; the sampling of a
   // curved surface (a sphere's) closes only to ~1e-4 of its area, which a
   // uniform pressure would turn into a net force: the residual is shared

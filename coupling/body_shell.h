@@ -8,11 +8,10 @@
 #include <vector>
 
 #include "bodies/shape.h"
+#include "configs/config_enums.h"
 #include "sph/real.h"
 
 namespace floatsph {
-
-enum class ShellLayout { Lattice, Surface };
 
 struct BodyShell {
   // Particles.

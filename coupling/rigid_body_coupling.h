@@ -26,11 +26,10 @@
 #include "bodies/body_engine.h"
 #include "coupling/body_coupling.h"
 #include "coupling/body_shell.h"
+#include "configs/config_enums.h"
 #include "sph/kernels.h"
 
 namespace floatsph {
-
-enum class WrenchMethod { Pairwise, PressureIntegration };
 
 struct Wrench {
   Vec3 force = Vec3::Zero();

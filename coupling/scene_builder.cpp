@@ -10,29 +10,6 @@
 namespace floatsph {
 namespace {
 
-KernelType kernel_of(KernelKind k) {
-  return k == KernelKind::CubicSpline ? KernelType::CubicSpline : KernelType::WendlandC2;
-}
-
-ViscosityType viscosity_of(ViscosityModel m) {
-  switch (m) {
-    case ViscosityModel::Artificial: return ViscosityType::Artificial;
-    case ViscosityModel::Laminar: return ViscosityType::Laminar;
-    case ViscosityModel::LaminarSps: return ViscosityType::LaminarSps;
-    case ViscosityModel::None: return ViscosityType::None;
-  }
-  return ViscosityType::None;
-}
-
-DiffusionType diffusion_of(DensityDiffusionModel m) {
-  switch (m) {
-    case DensityDiffusionModel::Fourtakas: return DiffusionType::Fourtakas;
-    case DensityDiffusionModel::Molteni: return DiffusionType::Molteni;
-    case DensityDiffusionModel::None: return DiffusionType::None;
-  }
-  return DiffusionType::None;
-}
-
 // Vertical extent of the fluid blocks, for the still-water depth.
 void fluid_vertical_extent(const SceneConfig& s, Real& lo, Real& hi) {
   lo = 1e300, hi = -1e300;
@@ -65,34 +42,14 @@ Real estimated_first_dt(const SceneConfig& s) {
 template <int Dim>
 SchemeOptions<Dim> scheme_options_from(const SceneConfig& s) {
   SchemeOptions<Dim> o;
-  const auto& sc = s.scheme;
-  o.kernel = kernel_of(sc.kernel);
-  o.viscosity = viscosity_of(sc.viscosity.model);
-  o.diffusion = diffusion_of(sc.density_diffusion.model);
-  o.boundary = sc.boundary == BoundaryKind::Adami ? BoundaryType::Adami : BoundaryType::Dbc;
-  o.integrator = sc.integrator == IntegratorKind::Symplectic ? IntegratorType::Symplectic
-                                                             : IntegratorType::PredictorCorrector;
+  // The scheme section holds the solver's settings as they are.
+  static_cast<SchemeSettings&>(o) = s.scheme;
   o.dp = s.fluid.dp;
   o.h = smoothing_length(s);
   o.rho0 = s.fluid.density;
   o.gamma = s.fluid.gamma;
   o.c0 = resolve_sound_speed(s);
   o.gravity = to_dim<Dim>(s.gravity);
-  o.alpha = sc.viscosity.alpha;
-  o.boundary_viscosity_factor = sc.viscosity.boundary_factor;
-  o.nu = sc.viscosity.nu;
-  o.sps_cs = sc.viscosity.sps_cs;
-  o.sps_ci = sc.viscosity.sps_ci;
-  o.delta = sc.density_diffusion.delta;
-  o.cfl = sc.cfl;
-  o.xsph = sc.xsph.enabled;
-  o.xsph_epsilon = sc.xsph.epsilon;
-  o.tensile_correction = sc.tensile_correction.enabled;
-  o.tensile_epsilon = sc.tensile_correction.epsilon;
-  o.shepard_every = sc.shepard_every;
-  o.shifting = sc.shifting.enabled;
-  o.shifting_settings.coefficient = sc.shifting.coefficient;
-  o.shifting_settings.surface_threshold = sc.shifting.surface_threshold;
   return o;
 }
 
@@ -155,13 +112,7 @@ FluidSetup<Dim> build_fluid(const SceneConfig& s) {
     spec.direction = p.direction;
     spec.line_lo = tank_lo[up];
     spec.line_hi = tank_hi[up];
-    switch (p.type) {
-      case ProbeType::Pressure: spec.kind = ProbeKind::Pressure; break;
-      case ProbeType::Elevation: spec.kind = ProbeKind::Elevation; break;
-      case ProbeType::Front: spec.kind = ProbeKind::Front; break;
-      case ProbeType::KineticEnergy: spec.kind = ProbeKind::KineticEnergy; break;
-      case ProbeType::Mass: spec.kind = ProbeKind::Mass; break;
-    }
+    spec.kind = p.type;
     out.probes.push_back(make_probe<Dim>(spec, o.kernel, o.h, o.dp));
   }
   return out;

@@ -1,6 +1,7 @@
 #include "sph/integrator.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace floatsph {
 namespace {
@@ -139,8 +140,13 @@ class PredictorCorrector final : public Integrator<Dim> {
 
 template <int Dim>
 std::unique_ptr<Integrator<Dim>> make_integrator(IntegratorType type, IntegratorSettings s) {
-  if (type == IntegratorType::Symplectic) return std::make_unique<Symplectic<Dim>>(s);
-  return std::make_unique<PredictorCorrector<Dim>>(s);
+  switch (type) {
+    case IntegratorType::Symplectic:
+      return std::make_unique<Symplectic<Dim>>(s);
+    case IntegratorType::PredictorCorrector:
+      return std::make_unique<PredictorCorrector<Dim>>(s);
+  }
+  throw std::logic_error("unknown integrator");
 }
 
 template std::unique_ptr<Integrator<2>> make_integrator<2>(IntegratorType, IntegratorSettings);

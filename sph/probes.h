@@ -8,6 +8,7 @@
 #include "sph/kernels.h"
 #include "sph/neighbor_grid.h"
 #include "sph/particle_set.h"
+#include "sph/probe_kind.h"
 
 namespace floatsph {
 
@@ -23,8 +24,6 @@ class Probe {
  private:
   std::string name_;
 };
-
-enum class ProbeKind { Pressure, Elevation, Front, KineticEnergy, Mass };
 
 template <int Dim>
 struct ProbeSpec {

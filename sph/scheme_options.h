@@ -21,29 +21,25 @@ struct ShiftingSettings {
   Real max_shift_over_dp = 0.1;  // cap of |dr| per step, a safety net for violent impacts
 };
 
-template <int Dim>
-struct SchemeOptions {
+// The scheme's choices and coefficients that do not depend on the dimension.
+// The scene's SchemeConfig (configs/scene_config.h) derives from it, so the
+// coupling layer hands them over whole: a new option is a member here and a
+// row of the scene's option table (configs/scene_options.cpp).
+struct SchemeSettings {
   KernelType kernel = KernelType::WendlandC2;
   ViscosityType viscosity = ViscosityType::Artificial;
   DiffusionType diffusion = DiffusionType::Fourtakas;
   BoundaryType boundary = BoundaryType::Dbc;
   IntegratorType integrator = IntegratorType::Symplectic;
 
-  Real dp = 0.01;
-  Real h = 0.015;
-  Real rho0 = 1000.0;
-  Real c0 = 10.0;
-  Real gamma = 7.0;
-  Vec<Dim> gravity = Vec<Dim>::Zero();
-
-  Real alpha = 0.01;          // artificial viscosity
+  Real alpha = 0.01;  // artificial viscosity
   // Scales every viscous term of a fluid-wall or fluid-body pair: 1 as in
   // the fluid, 0 for free-slip solids (DualSPHysics calls it ViscoBoundFactor).
   Real boundary_viscosity_factor = 1.0;
-  Real nu = 1e-6;             // kinematic viscosity (laminar)
-  Real sps_cs = 0.12;         // Smagorinsky constant
-  Real sps_ci = 0.0066;       // Yoshizawa constant
-  Real delta = 0.1;           // density diffusion
+  Real nu = 1e-6;        // kinematic viscosity (laminar)
+  Real sps_cs = 0.12;    // Smagorinsky constant
+  Real sps_ci = 0.0066;  // Yoshizawa constant
+  Real delta = 0.1;      // density diffusion
   Real cfl = 0.2;
   bool xsph = false;
   Real xsph_epsilon = 0.5;
@@ -52,6 +48,16 @@ struct SchemeOptions {
   int shepard_every = 0;
   bool shifting = false;  // particle shifting after each step
   ShiftingSettings shifting_settings;
+};
+
+template <int Dim>
+struct SchemeOptions : SchemeSettings {
+  Real dp = 0.01;
+  Real h = 0.015;
+  Real rho0 = 1000.0;
+  Real c0 = 10.0;
+  Real gamma = 7.0;
+  Vec<Dim> gravity = Vec<Dim>::Zero();
 };
 
 }  // namespace floatsph

@@ -41,7 +41,7 @@ TEST(Bodies, IssueExampleLoads) {
   EXPECT_DOUBLE_EQ(b.density, 500);
   EXPECT_FALSE(b.mass_given);
   EXPECT_NEAR(b.mass, 500 * 0.3 * 0.2, 1e-12);
-  EXPECT_EQ(b.motion, MotionChoice::Free);
+  EXPECT_EQ(b.motion, MotionKind::Free);
   EXPECT_TRUE(b.dofs.x && b.dofs.z && b.dofs.ry);
   EXPECT_FALSE(b.dofs.y || b.dofs.rx || b.dofs.rz);
   EXPECT_DOUBLE_EQ(b.contact.restitution, 0.2);
@@ -53,11 +53,11 @@ TEST(Bodies, IssueExampleLoads) {
   EXPECT_EQ(m.body, "box");
   EXPECT_EQ(m.anchor, Vec3(1.5, 0, 0));
   EXPECT_EQ(m.fairlead, Vec3(-0.15, 0, -0.1));
-  EXPECT_EQ(m.law, MooringLawChoice::Bilinear);
+  EXPECT_EQ(m.law, MooringLaw::Bilinear);
   EXPECT_DOUBLE_EQ(m.k2, 1000);
   EXPECT_DOUBLE_EQ(m.rest_length, 0.4);
   EXPECT_FALSE(m.two_sided);
-  EXPECT_EQ(s.coupling.force, ForceMethod::Pairwise);
+  EXPECT_EQ(s.coupling.force, WrenchMethod::Pairwise);
 }
 
 TEST(Bodies, Defaults) {
@@ -65,7 +65,7 @@ TEST(Bodies, Defaults) {
       kMinimal2d, {"bodies=[{shape: {type: circle, radius: 0.1}, position: [2, 1], mass: 12}]"});
   const BodyConfig& b = s.bodies[0];
   EXPECT_EQ(b.name, "body_0");
-  EXPECT_EQ(b.motion, MotionChoice::Free);
+  EXPECT_EQ(b.motion, MotionKind::Free);
   EXPECT_TRUE(b.mass_given);
   EXPECT_NEAR(b.density, 12 / (kPi * 0.01), 1e-9);
   EXPECT_DOUBLE_EQ(b.contact.restitution, 0);
@@ -108,9 +108,9 @@ TEST(Bodies, PrescribedMotions) {
        "{name: c, shape: {type: circle, radius: 0.1}, position: [3.5, 1], density: 1000, "
        "motion: prescribed, angular_velocity: 0.5, prescribed: {type: table, table: [[0, 0, -2], "
        "[1, 0, -1]]}}]"});
-  EXPECT_EQ(s.bodies[0].prescribed.type, PrescribedType::Constant);
+  EXPECT_EQ(s.bodies[0].prescribed.type, PrescribedKind::ConstantVelocity);
   EXPECT_EQ(s.bodies[0].velocity, Vec3(0, 0, 1));
-  EXPECT_EQ(s.bodies[1].prescribed.type, PrescribedType::Sinusoid);
+  EXPECT_EQ(s.bodies[1].prescribed.type, PrescribedKind::Sinusoid);
   EXPECT_EQ(s.bodies[1].prescribed.amplitude, Vec3(0.1, 0, 0));
   EXPECT_DOUBLE_EQ(s.bodies[1].prescribed.period, 2);
   EXPECT_DOUBLE_EQ(s.bodies[1].prescribed.phase, 0.5);
@@ -182,9 +182,9 @@ TEST(Bodies, MooringLaws) {
                                          "{body: box, anchor: [2.2, 0], fairlead: [0, -0.1], law: "
                                          "study, k1: 50, k2: 500, d1: 0.1}]"});
   EXPECT_EQ(s.moorings[0].name, "line_0");
-  EXPECT_EQ(s.moorings[0].law, MooringLawChoice::Linear);
+  EXPECT_EQ(s.moorings[0].law, MooringLaw::Linear);
   EXPECT_TRUE(s.moorings[0].two_sided);
-  EXPECT_EQ(s.moorings[1].law, MooringLawChoice::Study);
+  EXPECT_EQ(s.moorings[1].law, MooringLaw::Study);
 }
 
 TEST(BodyErrors, UnknownMooringBody) {

@@ -24,14 +24,14 @@ TEST(LoadScene, DamBreakExampleFromString) {
   EXPECT_EQ(s.fluid.blocks[0].max, Vec3(1, 0, 2));
   EXPECT_EQ(s.domain.tank.max, Vec3(4, 0, 3));
   EXPECT_FALSE(s.domain.tank.open_top);
-  EXPECT_EQ(s.scheme.kernel, KernelKind::WendlandC2);
-  EXPECT_EQ(s.scheme.integrator, IntegratorKind::Symplectic);
+  EXPECT_EQ(s.scheme.kernel, KernelType::WendlandC2);
+  EXPECT_EQ(s.scheme.integrator, IntegratorType::Symplectic);
   ASSERT_EQ(s.probes.size(), 3u);
-  EXPECT_EQ(s.probes[0].type, ProbeType::Front);
+  EXPECT_EQ(s.probes[0].type, ProbeKind::Front);
   EXPECT_EQ(s.probes[0].axis, 0);
   EXPECT_EQ(s.probes[0].direction, 1);
   EXPECT_EQ(s.probes[1].at, Vec3(4.0, 0, 0.16));  // on the wall: allowed
-  EXPECT_EQ(s.probes[2].type, ProbeType::Elevation);
+  EXPECT_EQ(s.probes[2].type, ProbeKind::Elevation);
   EXPECT_DOUBLE_EQ(s.probes[2].at.x(), 2.0);
   EXPECT_EQ(s.output.fields, (std::vector<std::string>{"velocity", "pressure", "density"}));
   EXPECT_TRUE(s.bodies.empty());
@@ -145,11 +145,11 @@ TEST(LoadScene, ShorthandForms) {
   const SceneConfig t = load_scene_from_string(
       kMinimal2d, {"scheme.viscosity=laminar_sps", "scheme.density_diffusion=none",
                    "scheme.xsph=true", "scheme.tensile_correction={epsilon: 0.3}"});
-  EXPECT_EQ(t.scheme.viscosity.model, ViscosityModel::LaminarSps);
-  EXPECT_EQ(t.scheme.density_diffusion.model, DensityDiffusionModel::None);
-  EXPECT_TRUE(t.scheme.xsph.enabled);
-  EXPECT_TRUE(t.scheme.tensile_correction.enabled);
-  EXPECT_DOUBLE_EQ(t.scheme.tensile_correction.epsilon, 0.3);
+  EXPECT_EQ(t.scheme.viscosity, ViscosityType::LaminarSps);
+  EXPECT_EQ(t.scheme.diffusion, DiffusionType::None);
+  EXPECT_TRUE(t.scheme.xsph);
+  EXPECT_TRUE(t.scheme.tensile_correction);
+  EXPECT_DOUBLE_EQ(t.scheme.tensile_epsilon, 0.3);
 }
 
 // Every scene shipped in configs/ (and configs/paper/) loads.

@@ -12,14 +12,14 @@ TEST(Overrides, Scalar) {
 
 TEST(Overrides, PresetSwitch) {
   const SceneConfig s = load_scene(write_scene(kMinimal2d), {"scheme.preset=paper"});
-  EXPECT_EQ(s.scheme.kernel, KernelKind::CubicSpline);
+  EXPECT_EQ(s.scheme.kernel, KernelType::CubicSpline);
   EXPECT_EQ(s.overrides, (std::vector<std::string>{"scheme.preset=paper"}));
 }
 
 TEST(Overrides, NestedKeyCreatedWhenMissing) {
   const SceneConfig s =
       load_scene_from_string(kMinimal2d, {"scheme.viscosity.nu=8e-7", "time.dt_max=0.001"});
-  EXPECT_DOUBLE_EQ(s.scheme.viscosity.nu, 8e-7);
+  EXPECT_DOUBLE_EQ(s.scheme.nu, 8e-7);
   EXPECT_DOUBLE_EQ(s.time.dt_max, 0.001);
 }
 
@@ -39,7 +39,7 @@ TEST(Overrides, WholeListOrMap) {
   const SceneConfig s =
       load_scene_from_string(kDamBreak2d, {"probes=[{name: m, type: mass}]", "time={end: 2}"});
   ASSERT_EQ(s.probes.size(), 1u);
-  EXPECT_EQ(s.probes[0].type, ProbeType::Mass);
+  EXPECT_EQ(s.probes[0].type, ProbeKind::Mass);
   EXPECT_DOUBLE_EQ(s.time.end, 2);
   EXPECT_DOUBLE_EQ(s.time.output_interval, 2.0 / 50);  // the old one went with the map
 }
@@ -92,11 +92,11 @@ TEST(Overrides, IntoAShortForm) {
       load_scene_from_string(text, {"scheme.cfl=0.1", "scheme.viscosity.nu=2e-6"});
   EXPECT_EQ(s.scheme.preset, Preset::Paper);
   EXPECT_DOUBLE_EQ(s.scheme.cfl, 0.1);
-  EXPECT_DOUBLE_EQ(s.scheme.viscosity.nu, 2e-6);
+  EXPECT_DOUBLE_EQ(s.scheme.nu, 2e-6);
   const SceneConfig t = load_scene_from_string(
       text, {"scheme.viscosity=laminar", "scheme.viscosity.nu=3e-6", "collisions.enabled=true"});
-  EXPECT_EQ(t.scheme.viscosity.model, ViscosityModel::Laminar);
-  EXPECT_DOUBLE_EQ(t.scheme.viscosity.nu, 3e-6);
+  EXPECT_EQ(t.scheme.viscosity, ViscosityType::Laminar);
+  EXPECT_DOUBLE_EQ(t.scheme.nu, 3e-6);
   EXPECT_TRUE(t.collisions.enabled);
 }
 

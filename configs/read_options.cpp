@@ -1,0 +1,77 @@
+#include "configs/read_options.h"
+
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "configs/scene_options.h"
+
+namespace floatsph {
+namespace {
+
+// Reads one Value, Required or Alias row from `field` and checks its rule.
+void read_value(const Field& field, const SceneOption& row, SceneConfig& scene) {
+  Real checked = 0;
+  std::visit(
+      [&](auto member) {
+        using T = decltype(member);
+        if constexpr (std::is_same_v<T, ChoiceRef>) {
+          member.read(field, member.member);
+        } else if constexpr (std::is_same_v<T, Real*>) {
+          *member = field.real() * (row.scale ? row.scale(scene) : 1.0);
+          checked = *member;
+        } else if constexpr (std::is_same_v<T, int*>) {
+          *member = field.integer();
+          checked = *member;
+        } else if constexpr (std::is_same_v<T, long long*>) {
+          *member = field.integer64();
+          checked = static_cast<Real>(*member);
+        } else {
+          *member = field.boolean();
+        }
+      },
+      row.at(scene));
+  if (row.rule.ok) field.require(row.rule.ok(checked, scene), rule_text(row.rule, scene));
+}
+
+}  // namespace
+
+void read_options(const Field& field, std::string_view key, SceneConfig& scene) {
+  const SceneOption* group = find_option(key);
+  if (!group || group->kind != OptionKind::Group)
+    throw std::logic_error("not an option group: " + std::string(key));
+  std::vector<const SceneOption*> rows;
+  for (const SceneOption* row : child_options(key)) {
+    if (row->kind != OptionKind::Derived) rows.push_back(row);
+  }
+  if (field.is_scalar() && group->form != ShortForm::None && !rows.empty()) {
+    read_value(field, *rows.front(), scene);
+    return;
+  }
+  std::vector<std::string> names;
+  for (const SceneOption* row : rows) names.emplace_back(option_name(*row));
+  const MapReader m(field, names);
+  for (const SceneOption* row : rows) {
+    if (!row->exclusive_with.empty()) m.exclusive(row->exclusive_with, option_name(*row));
+  }
+  if (group->form == ShortForm::Switch && !rows.empty()) {
+    // A map without `enabled` turns the term on.
+    OptionRef first = rows.front()->at(scene);
+    if (auto* enabled = std::get_if<bool*>(&first)) **enabled = true;
+  }
+  for (const SceneOption* row : rows) {
+    const std::string_view name = option_name(*row);
+    auto f = m.find(name);
+    if (row->kind == OptionKind::Group) {
+      if (f) read_options(*f, row->key, scene);
+    } else if (f) {
+      read_value(*f, *row, scene);
+    } else if (row->kind == OptionKind::Required) {
+      m.required(name);
+    } else if (row->fill) {
+      row->fill(scene);
+    }
+  }
+}
+
+}  // namespace floatsph

@@ -1,0 +1,18 @@
+// Reading the keys of the option table (configs/scene_options.h). Internal
+// to configs/.
+#pragma once
+
+#include <string_view>
+
+#include "configs/scene_config.h"
+#include "configs/yaml_reader.h"
+
+namespace floatsph {
+
+// Reads the Group row `key` (a section such as "scheme", or a nested map such
+// as "scheme.viscosity") from `field` into `scene`: its short form, its keys
+// (unknown ones refused), each value's type and rule, the defaults of absent
+// keys that have a `fill`. Members of absent keys keep their value.
+void read_options(const Field& field, std::string_view key, SceneConfig& scene);
+
+}  // namespace floatsph

@@ -1,0 +1,233 @@
+// The option table (configs/scene_options.h): one row per key.
+#include "configs/scene_options.h"
+
+#include <cmath>
+
+#include "configs/yaml_reader.h"
+
+namespace floatsph {
+namespace {
+
+OptionRef ref(Real& v) {
+  return &v;
+}
+OptionRef ref(int& v) {
+  return &v;
+}
+OptionRef ref(long long& v) {
+  return &v;
+}
+OptionRef ref(bool& v) {
+  return &v;
+}
+template <class E>
+OptionRef ref(E& v) {
+  ChoiceRef c;
+  c.member = &v;
+  c.name = [](const void* m) { return enum_name(*static_cast<const E*>(m)); };
+  c.read = [](const Field& f, void* m) { *static_cast<E*>(m) = f.choice<E>(); };
+  return c;
+}
+
+// The member a row sets.
+#define FLOATSPH_MEMBER(expr) [](SceneConfig& s) { return ref(s.expr); }
+
+SceneOption group(std::string_view key, ShortForm form, std::string_view doc) {
+  SceneOption o;
+  o.kind = OptionKind::Group;
+  o.key = key;
+  o.form = form;
+  o.doc = doc;
+  return o;
+}
+
+SceneOption value(std::string_view key, OptionRef (*at)(SceneConfig&), Rule rule,
+                  std::string_view doc) {
+  SceneOption o;
+  o.key = key;
+  o.at = at;
+  o.rule = rule;
+  o.doc = doc;
+  return o;
+}
+
+SceneOption required(std::string_view key, OptionRef (*at)(SceneConfig&), Rule rule,
+                     std::string_view doc) {
+  SceneOption o = value(key, at, rule, doc);
+  o.kind = OptionKind::Required;
+  return o;
+}
+
+SceneOption with_fill(SceneOption o, void (*fill)(SceneConfig&)) {
+  o.fill = fill;
+  return o;
+}
+
+constexpr Rule kAny{};
+constexpr Rule kPositive{[](Real v, const SceneConfig&) { return v > 0; }, "must be > 0"};
+constexpr Rule kNonNegative{[](Real v, const SceneConfig&) { return v >= 0; }, "must be >= 0"};
+constexpr Rule kAtLeastOne{[](Real v, const SceneConfig&) { return v >= 1; }, "must be >= 1"};
+constexpr Rule kHOverDp{[](Real v, const SceneConfig&) { return v >= 0.5 && v <= 4; },
+                        "must be between 0.5 and 4"};
+
+std::vector<SceneOption> build_table() {
+  std::vector<SceneOption> t;
+  // time
+  t.push_back(group("time", ShortForm::None, "times and intervals"));
+  t.push_back(required("time.end", FLOATSPH_MEMBER(time.end), kPositive, "simulated time, s"));
+  t.push_back(with_fill(value("time.output_interval", FLOATSPH_MEMBER(time.output_interval),
+                              kPositive, "particle snapshots (VTU); default end / 50"),
+                        [](SceneConfig& s) { s.time.output_interval = s.time.end / 50; }));
+  t.push_back(
+      with_fill(value("time.probe_interval", FLOATSPH_MEMBER(time.probe_interval), kPositive,
+                      "rows of probes.csv, bodies.csv, moorings.csv; default output_interval / 10"),
+                [](SceneConfig& s) { s.time.probe_interval = s.time.output_interval / 10; }));
+  t.push_back(value("time.dt_min", FLOATSPH_MEMBER(time.dt_min), kPositive,
+                    "a time step below this stops the run as a fault"));
+  t.push_back(value("time.dt_max", FLOATSPH_MEMBER(time.dt_max),
+                    {[](Real v, const SceneConfig& s) { return v == 0 || v >= s.time.dt_min; },
+                     "must be 0 (no limit) or >= dt_min"},
+                    "upper limit on the time step (0: none)"));
+  t.push_back(
+      value("time.max_steps", FLOATSPH_MEMBER(time.max_steps),
+            {[](Real v, const SceneConfig&) { return v >= 0; }, "must be >= 0 (0 = no limit)"},
+            "stop after this many steps (0: no limit)"));
+
+  // scheme (defaults: the preset, configs/scheme_presets.cpp)
+  t.push_back(group("scheme", ShortForm::FirstKey, "numerical scheme; a preset name alone"));
+  t.push_back(value("scheme.preset", FLOATSPH_MEMBER(scheme.preset), kAny, "the starting point"));
+  t.push_back(value("scheme.kernel", FLOATSPH_MEMBER(scheme.kernel), kAny, "smoothing kernel"));
+  t.push_back(
+      value("scheme.h_over_dp", FLOATSPH_MEMBER(scheme.h_over_dp), kHOverDp, "h = h_over_dp * dp"));
+  {
+    SceneOption coefh =
+        value("scheme.coefh", FLOATSPH_MEMBER(scheme.h_over_dp),
+              {kHOverDp.ok, "must give h_over_dp = coefh * sqrt(dimension) between 0.5 and 4"},
+              "SPHysics form: h = coefh * sqrt(dimension) * dp");
+    coefh.kind = OptionKind::Alias;
+    coefh.scale = [](const SceneConfig& s) { return std::sqrt(static_cast<Real>(s.dimension)); };
+    coefh.exclusive_with = "h_over_dp";
+    t.push_back(coefh);
+  }
+  {
+    SceneOption h;
+    h.kind = OptionKind::Derived;
+    h.key = "scheme.smoothing_length";
+    h.doc = "h = h_over_dp * dp, m";
+    h.derived = [](const SceneConfig& s) { return smoothing_length(s); };
+    t.push_back(h);
+  }
+  t.push_back(group("scheme.viscosity", ShortForm::FirstKey, "viscosity model and coefficients"));
+  t.push_back(value("scheme.viscosity.model", FLOATSPH_MEMBER(scheme.viscosity), kAny,
+                    "Monaghan artificial, Lo & Shao laminar, laminar + SPS, none"));
+  t.push_back(value("scheme.viscosity.alpha", FLOATSPH_MEMBER(scheme.alpha), kNonNegative,
+                    "artificial viscosity coefficient"));
+  t.push_back(
+      value("scheme.viscosity.boundary_factor", FLOATSPH_MEMBER(scheme.boundary_viscosity_factor),
+            {[](Real v, const SceneConfig&) { return v >= 0 && v <= 1; }, "must be in [0, 1]"},
+            "multiplies every viscous term of a fluid-wall or fluid-body pair"));
+  t.push_back(value("scheme.viscosity.nu", FLOATSPH_MEMBER(scheme.nu), kPositive,
+                    "kinematic viscosity, m^2/s"));
+  t.push_back(value("scheme.viscosity.sps_cs", FLOATSPH_MEMBER(scheme.sps_cs), kNonNegative,
+                    "Smagorinsky constant"));
+  t.push_back(value("scheme.viscosity.sps_ci", FLOATSPH_MEMBER(scheme.sps_ci), kNonNegative,
+                    "SPS isotropic constant C_I"));
+  t.push_back(group("scheme.density_diffusion", ShortForm::FirstKey, "density diffusion term"));
+  t.push_back(value("scheme.density_diffusion.model", FLOATSPH_MEMBER(scheme.diffusion), kAny,
+                    "density diffusion term"));
+  t.push_back(value("scheme.density_diffusion.delta", FLOATSPH_MEMBER(scheme.delta), kNonNegative,
+                    "delta"));
+  t.push_back(value("scheme.boundary", FLOATSPH_MEMBER(scheme.boundary), kAny,
+                    "walls and body shells: dynamic boundary particles or Adami et al. (2012)"));
+  t.push_back(
+      value("scheme.integrator", FLOATSPH_MEMBER(scheme.integrator), kAny, "time marching"));
+  t.push_back(
+      value("scheme.cfl", FLOATSPH_MEMBER(scheme.cfl),
+            {[](Real v, const SceneConfig&) { return v > 0 && v <= 1; }, "must be > 0 and <= 1"},
+            "time-step coefficient"));
+  t.push_back(group("scheme.xsph", ShortForm::Switch, "XSPH velocity correction"));
+  t.push_back(value("scheme.xsph.enabled", FLOATSPH_MEMBER(scheme.xsph), kAny, "on or off"));
+  t.push_back(value(
+      "scheme.xsph.epsilon", FLOATSPH_MEMBER(scheme.xsph_epsilon),
+      {[](Real v, const SceneConfig&) { return v >= 0 && v <= 1; }, "must be between 0 and 1"},
+      "XSPH epsilon"));
+  t.push_back(value("scheme.shepard_every", FLOATSPH_MEMBER(scheme.shepard_every),
+                    {kNonNegative.ok, "must be >= 0 (0 = off)"},
+                    "Shepard density filter every N steps (0: off)"));
+  t.push_back(
+      group("scheme.tensile_correction", ShortForm::Switch, "Monaghan (2000) artificial pressure"));
+  t.push_back(value("scheme.tensile_correction.enabled", FLOATSPH_MEMBER(scheme.tensile_correction),
+                    kAny, "on or off"));
+  t.push_back(value(
+      "scheme.tensile_correction.epsilon", FLOATSPH_MEMBER(scheme.tensile_epsilon),
+      {[](Real v, const SceneConfig&) { return v >= 0 && v <= 10; }, "must be between 0 and 10"},
+      "artificial pressure epsilon"));
+  t.push_back(group("scheme.shifting", ShortForm::Switch, "particle shifting (Lind et al. 2012)"));
+  t.push_back(
+      value("scheme.shifting.enabled", FLOATSPH_MEMBER(scheme.shifting), kAny, "on or off"));
+  t.push_back(
+      value("scheme.shifting.coefficient", FLOATSPH_MEMBER(scheme.shifting_settings.coefficient),
+            {[](Real v, const SceneConfig&) { return v > 0 && v <= 10; }, "must be > 0 and <= 10"},
+            "A in D = A h |v| dt"));
+  t.push_back(value("scheme.shifting.surface_threshold",
+                    FLOATSPH_MEMBER(scheme.shifting_settings.surface_threshold),
+                    {[](Real v, const SceneConfig& s) { return v > 0 && v < s.dimension; },
+                     "must be > 0 and < the dimension ({dim})"},
+                    "div r below this is the free surface (default dimension - 0.5)"));
+
+  // coupling (defaults: the preset, configs/scheme_presets.cpp) and collisions
+  t.push_back(group("coupling", ShortForm::None, "fluid-body coupling"));
+  t.push_back(value("coupling.interval_steps", FLOATSPH_MEMBER(coupling.interval_steps),
+                    kAtLeastOne, "fluid steps per body advance (wrench averaged over them)"));
+  t.push_back(
+      value("coupling.force", FLOATSPH_MEMBER(coupling.force), kAny, "fluid -> body force"));
+  t.push_back(value("coupling.body_substeps", FLOATSPH_MEMBER(coupling.body_substeps), kAtLeastOne,
+                    "body-engine steps per interval"));
+  t.push_back(value("coupling.engine", FLOATSPH_MEMBER(coupling.engine), kAny, "body engine"));
+  t.push_back(group("collisions", ShortForm::Switch, "body-body and body-tank contacts"));
+  t.push_back(value("collisions.enabled", FLOATSPH_MEMBER(collisions.enabled), kAny, "on or off"));
+  return t;
+}
+
+#undef FLOATSPH_MEMBER
+
+std::string_view parent_of(std::string_view key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string_view::npos ? std::string_view() : key.substr(0, dot);
+}
+
+}  // namespace
+
+const std::vector<SceneOption>& scene_options() {
+  static const std::vector<SceneOption> table = build_table();
+  return table;
+}
+
+std::vector<const SceneOption*> child_options(std::string_view prefix) {
+  std::vector<const SceneOption*> out;
+  for (const auto& row : scene_options()) {
+    if (parent_of(row.key) == prefix) out.push_back(&row);
+  }
+  return out;
+}
+
+const SceneOption* find_option(std::string_view key) {
+  for (const auto& row : scene_options()) {
+    if (row.key == key) return &row;
+  }
+  return nullptr;
+}
+
+std::string_view option_name(const SceneOption& row) {
+  const auto dot = row.key.rfind('.');
+  return dot == std::string_view::npos ? row.key : row.key.substr(dot + 1);
+}
+
+std::string rule_text(const Rule& rule, const SceneConfig& scene) {
+  std::string text(rule.text);
+  const auto at = text.find("{dim}");
+  if (at != std::string::npos) text.replace(at, 5, std::to_string(scene.dimension));
+  return text;
+}
+
+}  // namespace floatsph

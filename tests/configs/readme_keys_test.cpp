@@ -1,0 +1,124 @@
+// README.md's key tables list every key the option table declares
+// (configs/scene_options.h).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "configs/scene_options.h"
+
+namespace floatsph {
+namespace {
+
+std::string read_readme() {
+  std::ifstream in(std::string(FLOATSPH_SOURCE_DIR) + "/README.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct ReadmeRow {
+  std::string key;   // the first cell without its backquotes
+  std::string line;  // the whole row
+};
+
+// The table rows under the "###" heading that names `section` in backquotes,
+// up to the next heading.
+std::vector<ReadmeRow> section_rows(const std::string& readme, const std::string& section) {
+  std::vector<ReadmeRow> rows;
+  std::istringstream in(readme);
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("#", 0) == 0) {
+      inside = line.rfind("### ", 0) == 0 && line.find("`" + section + "`") != std::string::npos;
+      continue;
+    }
+    if (!inside || line.rfind("| `", 0) != 0) continue;
+    const auto end = line.find('`', 3);
+    if (end != std::string::npos) rows.push_back({line.substr(3, end - 3), line});
+  }
+  return rows;
+}
+
+// Keys of the option table that README.md does not list. A key is listed by
+// a row of its section's table named by the key below the section
+// ("viscosity.alpha") or in full ("coupling.force"), or, for a key of a map
+// written as `{enabled, epsilon}`, by its parent's row naming it.
+std::vector<std::string> missing_keys(const std::string& readme) {
+  std::vector<std::string> missing;
+  for (const auto& option : scene_options()) {
+    const std::string key(option.key);
+    const auto dot = key.find('.');
+    if (option.kind == OptionKind::Derived || dot == std::string::npos) continue;
+    const std::string section = key.substr(0, dot), below = key.substr(dot + 1);
+    const std::string name(option_name(option));
+    const std::string parent_below =
+        below.size() > name.size() ? below.substr(0, below.size() - name.size() - 1) : "";
+    bool listed = false;
+    for (const auto& row : section_rows(readme, section)) {
+      if (row.key == below || row.key == key) listed = true;
+      const bool parent_row = !parent_below.empty() &&
+                              (row.key == parent_below || row.key == section + "." + parent_below);
+      if (parent_row && row.line.find("{") != std::string::npos &&
+          (row.line.find("{" + name + ",") != std::string::npos ||
+           row.line.find("{" + name + "}") != std::string::npos ||
+           row.line.find(", " + name + ",") != std::string::npos ||
+           row.line.find(", " + name + "}") != std::string::npos)) {
+        listed = true;
+      }
+    }
+    if (!listed) missing.push_back(key);
+  }
+  return missing;
+}
+
+TEST(ReadmeKeys, EveryDeclaredKeyIsInTheReadme) {
+  const std::string readme = read_readme();
+  ASSERT_FALSE(readme.empty()) << "README.md not found in " << FLOATSPH_SOURCE_DIR;
+  EXPECT_EQ(missing_keys(readme), std::vector<std::string>{});
+}
+
+TEST(ReadmeKeys, TheTableIsWalkedWhole) {
+  // The sections the table declares, so that the check above covers them.
+  int scheme = 0, time = 0, coupling = 0, collisions = 0;
+  for (const auto& option : scene_options()) {
+    const std::string key(option.key);
+    scheme += key.rfind("scheme.", 0) == 0;
+    time += key.rfind("time.", 0) == 0;
+    coupling += key.rfind("coupling.", 0) == 0;
+    collisions += key.rfind("collisions.", 0) == 0;
+  }
+  EXPECT_EQ(scheme, 29);
+  EXPECT_EQ(time, 6);
+  EXPECT_EQ(coupling, 4);
+  EXPECT_EQ(collisions, 1);
+}
+
+// The check fails when a row is deleted: README without one row each of a
+// scheme key, a key of a switch map and a coupling key.
+TEST(ReadmeKeys, ADeletedRowIsReported) {
+  std::string readme = read_readme();
+  auto erase_row = [&](const std::string& start) {
+    const auto at = readme.find(start);
+    ASSERT_NE(at, std::string::npos) << start;
+    readme.erase(at, readme.find('\n', at) + 1 - at);
+  };
+  erase_row("| `viscosity.nu` |");
+  erase_row("| `dt_max` |");
+  erase_row("| `coupling.engine` |");
+  EXPECT_EQ(missing_keys(readme),
+            (std::vector<std::string>{"time.dt_max", "scheme.viscosity.nu", "coupling.engine"}));
+  // A switch map's key is listed through its parent's `{enabled, epsilon}`.
+  std::string no_epsilon = read_readme();
+  const std::string xsph_type = "bool or `{enabled, epsilon}` | off, 0.5";
+  const auto at = no_epsilon.find(xsph_type);
+  ASSERT_NE(at, std::string::npos);
+  no_epsilon.replace(at, xsph_type.size(), "bool or `{enabled}` | off, 0.5");
+  EXPECT_EQ(missing_keys(no_epsilon), std::vector<std::string>{"scheme.xsph.epsilon"});
+}
+
+}  // namespace
+}  // namespace floatsph
