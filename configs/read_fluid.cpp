@@ -1,5 +1,6 @@
 // The fluid section: material, spacing, sound speed and the initial blocks.
 #include "configs/box_reader.h"
+#include "configs/read_options.h"
 #include "configs/scene_sections.h"
 
 namespace floatsph {
@@ -32,16 +33,13 @@ FluidBlock read_block(const Field& field, int dimension) {
 }  // namespace
 
 FluidConfig read_fluid(const Field& field, int dimension) {
-  MapReader m(field, {"density", "dp", "sound_speed", "gamma", "blocks"});
-  FluidConfig fluid;
-  if (auto f = m.find("density")) {
-    fluid.density = f->real();
-    f->require(fluid.density > 0, "must be > 0");
-  }
-  const Field dp = m.required("dp");
-  fluid.dp = dp.real();
-  dp.require(fluid.dp > 0, "must be > 0");
-
+  // The keys, and density, dp, gamma: configs/scene_options.cpp; sound_speed
+  // and blocks below.
+  SceneConfig scene;
+  scene.dimension = dimension;
+  read_options(field, "fluid", scene);
+  FluidConfig fluid = scene.fluid;
+  const MapReader m(field, option_keys("fluid"));
   if (auto f = m.find("sound_speed")) {
     if (f->is_scalar() && f->node().Scalar() == "auto") {
       fluid.sound_speed_auto = true;
@@ -55,11 +53,6 @@ FluidConfig read_fluid(const Field& field, int dimension) {
       f->require(fluid.sound_speed > 0, "must be > 0 (or auto)");
     }
   }
-  if (auto f = m.find("gamma")) {
-    fluid.gamma = f->real();
-    f->require(fluid.gamma >= 1, "must be >= 1");
-  }
-
   const Field blocks = m.required("blocks");
   fluid.blocks_line = blocks.line();
   for (const auto& item : blocks.items()) fluid.blocks.push_back(read_block(item, dimension));

@@ -36,6 +36,14 @@ void read_value(const Field& field, const SceneOption& row, SceneConfig& scene) 
 
 }  // namespace
 
+std::vector<std::string> option_keys(std::string_view key) {
+  std::vector<std::string> names;
+  for (const SceneOption* row : child_options(key)) {
+    if (row->kind != OptionKind::Derived) names.emplace_back(option_name(*row));
+  }
+  return names;
+}
+
 void read_options(const Field& field, std::string_view key, SceneConfig& scene) {
   const SceneOption* group = find_option(key);
   if (!group || group->kind != OptionKind::Group)
@@ -48,9 +56,7 @@ void read_options(const Field& field, std::string_view key, SceneConfig& scene) 
     read_value(field, *rows.front(), scene);
     return;
   }
-  std::vector<std::string> names;
-  for (const SceneOption* row : rows) names.emplace_back(option_name(*row));
-  const MapReader m(field, names);
+  const MapReader m(field, option_keys(key));
   for (const SceneOption* row : rows) {
     if (!row->exclusive_with.empty()) m.exclusive(row->exclusive_with, option_name(*row));
   }
@@ -61,15 +67,25 @@ void read_options(const Field& field, std::string_view key, SceneConfig& scene) 
   }
   for (const SceneOption* row : rows) {
     const std::string_view name = option_name(*row);
-    auto f = m.find(name);
-    if (row->kind == OptionKind::Group) {
-      if (f) read_options(*f, row->key, scene);
-    } else if (f) {
-      read_value(*f, *row, scene);
-    } else if (row->kind == OptionKind::Required) {
-      m.required(name);
-    } else if (row->fill) {
-      row->fill(scene);
+    const auto f = m.find(name);
+    switch (row->kind) {
+      case OptionKind::Group:
+        if (f) read_options(*f, row->key, scene);
+        break;
+      case OptionKind::Required:
+        read_value(f ? *f : m.required(name), *row, scene);
+        break;
+      case OptionKind::Value:
+      case OptionKind::Alias:
+        if (f) {
+          read_value(*f, *row, scene);
+        } else if (row->fill) {
+          row->fill(scene);
+        }
+        break;
+      case OptionKind::Derived:
+      case OptionKind::Custom:
+        break;  // not read here
     }
   }
 }

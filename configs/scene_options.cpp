@@ -58,6 +58,14 @@ SceneOption required(std::string_view key, OptionRef (*at)(SceneConfig&), Rule r
   return o;
 }
 
+SceneOption custom(std::string_view key, std::string_view doc) {
+  SceneOption o;
+  o.kind = OptionKind::Custom;
+  o.key = key;
+  o.doc = doc;
+  return o;
+}
+
 SceneOption with_fill(SceneOption o, void (*fill)(SceneConfig&)) {
   o.fill = fill;
   return o;
@@ -92,6 +100,17 @@ std::vector<SceneOption> build_table() {
       value("time.max_steps", FLOATSPH_MEMBER(time.max_steps),
             {[](Real v, const SceneConfig&) { return v >= 0; }, "must be >= 0 (0 = no limit)"},
             "stop after this many steps (0: no limit)"));
+
+  // fluid
+  t.push_back(group("fluid", ShortForm::None, "the fluid"));
+  t.push_back(value("fluid.density", FLOATSPH_MEMBER(fluid.density), kPositive,
+                    "rest density rho0, kg/m^3"));
+  t.push_back(required("fluid.dp", FLOATSPH_MEMBER(fluid.dp), kPositive, "particle spacing, m"));
+  t.push_back(custom("fluid.sound_speed", "numerical sound speed c0, m/s, or auto"));
+  t.push_back(value("fluid.gamma", FLOATSPH_MEMBER(fluid.gamma),
+                    {[](Real v, const SceneConfig&) { return v >= 1; }, "must be >= 1"},
+                    "Tait exponent"));
+  t.push_back(custom("fluid.blocks", "regions filled with fluid on the lattice"));
 
   // scheme (defaults: the preset, configs/scheme_presets.cpp)
   t.push_back(group("scheme", ShortForm::FirstKey, "numerical scheme; a preset name alone"));

@@ -1,5 +1,5 @@
-// The scene's option table: every key of the scheme, time, coupling and
-// collisions sections declared once (key, member, range, one-line doc), in
+// The scene's option table: every key of the time, fluid, scheme, coupling
+// and collisions sections declared once (key, member, range, one-line doc), in
 // reading and writing order. The YAML reader (read_options.h), the resolved
 // scene of summary.json (scene_writer.h) and the README check
 // (tests/configs/readme_keys_test.cpp) all walk it. Defaults are the members'
@@ -39,6 +39,7 @@ enum class OptionKind {
   Required,  // a key without one
   Alias,     // another spelling of a Value, scaled (`coefh`); resolved scene only
   Derived,   // not a key: a derived value written to the resolved scene only
+  Custom,    // a key its section reads and writes itself (fluid.sound_speed, fluid.blocks)
 };
 
 // What a lone scalar stands for where a Group's map is expected.

@@ -28,17 +28,12 @@ SceneJson option_value(const SceneConfig& scene, const SceneOption& row) {
       row.at(s));
 }
 
-SceneJson fluid_tree(const FluidConfig& f, const Ctx& c) {
-  SceneJson out = SceneJson::object();
-  out["density"] = num(f.density);
-  out["dp"] = num(f.dp);
-  if (c.resolved) {
-    out["sound_speed"] = num(f.sound_speed);
-    out["sound_speed_auto"] = f.sound_speed_auto;
-  } else {
-    out["sound_speed"] = f.sound_speed_auto ? txt("auto") : num(f.sound_speed);
-  }
-  out["gamma"] = num(f.gamma);
+SceneJson sound_speed_tree(const FluidConfig& f, const Ctx& c) {
+  if (c.resolved) return num(f.sound_speed);
+  return f.sound_speed_auto ? txt("auto") : num(f.sound_speed);
+}
+
+SceneJson blocks_tree(const FluidConfig& f, const Ctx& c) {
   SceneJson blocks = SceneJson::array();
   for (const auto& b : f.blocks) {
     SceneJson block = SceneJson::object();
@@ -53,8 +48,7 @@ SceneJson fluid_tree(const FluidConfig& f, const Ctx& c) {
     block["velocity"] = vec(b.velocity, c);
     blocks.push_back(std::move(block));
   }
-  out["blocks"] = std::move(blocks);
-  return out;
+  return blocks;
 }
 
 SceneJson domain_tree(const DomainConfig& d, const Ctx& c) {
@@ -116,7 +110,8 @@ SceneJson output_tree(const OutputConfig& o) {
 
 namespace tree {
 
-SceneJson options_tree(const SceneConfig& scene, std::string_view key, const Ctx& c) {
+SceneJson options_tree(const SceneConfig& scene, std::string_view key, const Ctx& c,
+                       const std::function<void(std::string_view, SceneJson&)>& custom) {
   SceneJson out = SceneJson::object();
   for (const SceneOption* row : child_options(key)) {
     const std::string name(option_name(*row));
@@ -134,6 +129,9 @@ SceneJson options_tree(const SceneConfig& scene, std::string_view key, const Ctx
       case OptionKind::Derived:
         if (c.resolved) out[name] = num(row->derived(scene));
         break;
+      case OptionKind::Custom:
+        if (custom) custom(name, out);
+        break;
     }
   }
   return out;
@@ -148,7 +146,14 @@ SceneJson scene_tree(const SceneConfig& s, TreeMode mode) {
   out["dimension"] = s.dimension;
   out["gravity"] = vec(s.gravity, c);
   out["time"] = options_tree(s, "time", c);
-  out["fluid"] = fluid_tree(s.fluid, c);
+  out["fluid"] = options_tree(s, "fluid", c, [&](std::string_view name, SceneJson& map) {
+    if (name == "sound_speed") {
+      map["sound_speed"] = sound_speed_tree(s.fluid, c);
+      if (c.resolved) map["sound_speed_auto"] = s.fluid.sound_speed_auto;
+    } else if (name == "blocks") {
+      map["blocks"] = blocks_tree(s.fluid, c);
+    }
+  });
   out["domain"] = domain_tree(s.domain, c);
   out["scheme"] = options_tree(s, "scheme", c);
   SceneJson probes = SceneJson::array();

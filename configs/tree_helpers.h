@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,7 +58,10 @@ inline SceneJson angular(const Vec3& w, const Ctx& c) {
 SceneJson bodies_tree(const SceneConfig& scene, const Ctx& c);
 SceneJson moorings_tree(const SceneConfig& scene, const Ctx& c);
 SceneJson joints_tree(const SceneConfig& scene, const Ctx& c);
-// The Group row `key` of the option table (configs/scene_options.h).
-SceneJson options_tree(const SceneConfig& scene, std::string_view key, const Ctx& c);
+// The Group row `key` of the option table (configs/scene_options.h);
+// `custom` writes the Custom rows (by name) into the map.
+SceneJson options_tree(
+    const SceneConfig& scene, std::string_view key, const Ctx& c,
+    const std::function<void(std::string_view name, SceneJson& map)>& custom = {});
 
 }  // namespace floatsph::tree

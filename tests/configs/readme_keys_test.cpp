@@ -83,16 +83,18 @@ TEST(ReadmeKeys, EveryDeclaredKeyIsInTheReadme) {
 
 TEST(ReadmeKeys, TheTableIsWalkedWhole) {
   // The sections the table declares, so that the check above covers them.
-  int scheme = 0, time = 0, coupling = 0, collisions = 0;
+  int scheme = 0, time = 0, fluid = 0, coupling = 0, collisions = 0;
   for (const auto& option : scene_options()) {
     const std::string key(option.key);
     scheme += key.rfind("scheme.", 0) == 0;
     time += key.rfind("time.", 0) == 0;
+    fluid += key.rfind("fluid.", 0) == 0;
     coupling += key.rfind("coupling.", 0) == 0;
     collisions += key.rfind("collisions.", 0) == 0;
   }
   EXPECT_EQ(scheme, 29);
   EXPECT_EQ(time, 6);
+  EXPECT_EQ(fluid, 5);
   EXPECT_EQ(coupling, 4);
   EXPECT_EQ(collisions, 1);
 }
