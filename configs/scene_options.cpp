@@ -32,38 +32,35 @@ OptionRef ref(E& v) {
 // The member a row sets.
 #define FLOATSPH_MEMBER(expr) [](SceneConfig& s) { return ref(s.expr); }
 
-SceneOption group(std::string_view key, ShortForm form, std::string_view doc) {
+SceneOption row(OptionKind kind, std::string_view key, std::string_view doc) {
   SceneOption o;
-  o.kind = OptionKind::Group;
+  o.kind = kind;
   o.key = key;
-  o.form = form;
   o.doc = doc;
   return o;
 }
 
+SceneOption group(std::string_view key, ShortForm form, std::string_view doc) {
+  SceneOption o = row(OptionKind::Group, key, doc);
+  o.form = form;
+  return o;
+}
+
 SceneOption value(std::string_view key, OptionRef (*at)(SceneConfig&), Rule rule,
-                  std::string_view doc) {
-  SceneOption o;
-  o.key = key;
+                  std::string_view doc, OptionKind kind = OptionKind::Value) {
+  SceneOption o = row(kind, key, doc);
   o.at = at;
   o.rule = rule;
-  o.doc = doc;
   return o;
 }
 
 SceneOption required(std::string_view key, OptionRef (*at)(SceneConfig&), Rule rule,
                      std::string_view doc) {
-  SceneOption o = value(key, at, rule, doc);
-  o.kind = OptionKind::Required;
-  return o;
+  return value(key, at, rule, doc, OptionKind::Required);
 }
 
 SceneOption custom(std::string_view key, std::string_view doc) {
-  SceneOption o;
-  o.kind = OptionKind::Custom;
-  o.key = key;
-  o.doc = doc;
-  return o;
+  return row(OptionKind::Custom, key, doc);
 }
 
 SceneOption with_fill(SceneOption o, void (*fill)(SceneConfig&)) {
@@ -122,17 +119,13 @@ std::vector<SceneOption> build_table() {
     SceneOption coefh =
         value("scheme.coefh", FLOATSPH_MEMBER(scheme.h_over_dp),
               {kHOverDp.ok, "must give h_over_dp = coefh * sqrt(dimension) between 0.5 and 4"},
-              "SPHysics form: h = coefh * sqrt(dimension) * dp");
-    coefh.kind = OptionKind::Alias;
+              "SPHysics form: h = coefh * sqrt(dimension) * dp", OptionKind::Alias);
     coefh.scale = [](const SceneConfig& s) { return std::sqrt(static_cast<Real>(s.dimension)); };
     coefh.exclusive_with = "h_over_dp";
     t.push_back(coefh);
   }
   {
-    SceneOption h;
-    h.kind = OptionKind::Derived;
-    h.key = "scheme.smoothing_length";
-    h.doc = "h = h_over_dp * dp, m";
+    SceneOption h = row(OptionKind::Derived, "scheme.smoothing_length", "h = h_over_dp * dp, m");
     h.derived = [](const SceneConfig& s) { return smoothing_length(s); };
     t.push_back(h);
   }

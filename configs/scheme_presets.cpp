@@ -12,6 +12,12 @@ SchemeConfig scheme_preset(Preset preset, int dimension) {
   s.shifting = false;
   s.shifting_settings.coefficient = 2.0;
   s.shifting_settings.surface_threshold = dimension - 0.5;
+  // Both presets: artificial viscosity, delta 0.1, XSPH epsilon 0.5, tensile
+  // correction epsilon 0.2 (the terms themselves on or off below).
+  s.viscosity = ViscosityType::Artificial;
+  s.delta = 0.1;
+  s.xsph_epsilon = 0.5;
+  s.tensile_epsilon = 0.2;
   switch (preset) {
     case Preset::Modern:
       // Adami walls and shells (SCHEME.md). With DBC shells the study's bodies
@@ -20,20 +26,16 @@ SchemeConfig scheme_preset(Preset preset, int dimension) {
       s.boundary = BoundaryType::Adami;
       s.kernel = KernelType::WendlandC2;
       s.h_over_dp = 1.5;
-      s.viscosity = ViscosityType::Artificial;
       s.alpha = 0.01;
       // Free-slip solids: the artificial viscosity is numerical (nu ~ alpha h c0 / 8,
       // ~1e-3 m^2/s here against water's 1e-6) and, on fluid-solid pairs, acts as
       // a boundary-layer drag the flows of these Reynolds numbers do not have.
       s.boundary_viscosity_factor = 0.0;
       s.diffusion = DiffusionType::Fourtakas;
-      s.delta = 0.1;
       s.integrator = IntegratorType::Symplectic;
       s.xsph = false;
-      s.xsph_epsilon = 0.5;
       s.shepard_every = 0;
       s.tensile_correction = false;
-      s.tensile_epsilon = 0.2;
       break;
     case Preset::Paper:
       s.kernel = KernelType::CubicSpline;
@@ -42,17 +44,13 @@ SchemeConfig scheme_preset(Preset preset, int dimension) {
       // water moving (measured: kinetic energy x100 in 1.2 s); h = 1.3 dp
       // (coefh 0.75) stays at rest.
       s.h_over_dp = dimension == 2 ? 0.92 * std::sqrt(2.0) : 1.3;
-      s.viscosity = ViscosityType::Artificial;
       s.alpha = 0.1;
       s.boundary_viscosity_factor = 1.0;
       s.diffusion = DiffusionType::None;
-      s.delta = 0.1;
       s.integrator = IntegratorType::PredictorCorrector;
       s.xsph = true;
-      s.xsph_epsilon = 0.5;
       s.shepard_every = 30;
       s.tensile_correction = true;
-      s.tensile_epsilon = 0.2;
       break;
   }
   return s;
