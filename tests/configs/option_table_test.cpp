@@ -1,0 +1,111 @@
+// Every number and switch of the option table (configs/scene_options.h) is
+// read from its key and written back under the same key in the resolved
+// scene: one `--set key=value` per row, a value other than the default, and
+// nothing else changes but the values derived from it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+#include <variant>
+
+#include "configs/scene_loader.h"
+#include "configs/scene_options.h"
+#include "configs/scene_writer.h"
+#include "scene_test_support.h"
+
+namespace floatsph {
+namespace {
+
+using test::kMinimal2d;
+
+// "/scheme/viscosity/alpha" for "scheme.viscosity.alpha".
+nlohmann::ordered_json::json_pointer pointer(std::string_view key) {
+  std::string p(1, '/');
+  for (const char ch : key) p.push_back(ch == '.' ? '/' : ch);
+  return nlohmann::ordered_json::json_pointer(p);
+}
+
+// The leaves of `a` that differ in `b`, as "/scheme/cfl".
+std::set<std::string> changed_leaves(const SceneJson& a, const SceneJson& b) {
+  std::set<std::string> out;
+  const SceneJson fa = a.flatten(), fb = b.flatten();
+  for (const auto& [path, value] : fb.items()) {
+    if (path.rfind("/overrides", 0) == 0) continue;  // the --set list itself
+    if (!fa.contains(path) || fa.at(path) != value) out.insert(path);
+  }
+  return out;
+}
+
+// Values derived from a key, which change with it; a key of a switch map
+// (`xsph.epsilon`) also turns the switch on.
+std::set<std::string> derived_from(std::string_view key) {
+  const std::set<std::string> h = {"/scheme/h_over_dp", "/scheme/coefh", "/scheme/smoothing_length",
+                                   "/domain/tank/layers"};
+  if (key == "time.end") return {"/time/output_interval", "/time/probe_interval"};
+  if (key == "time.output_interval") return {"/time/probe_interval"};
+  if (key == "fluid.dp") return {"/scheme/smoothing_length"};
+  if (key == "scheme.h_over_dp" || key == "scheme.coefh") return h;
+  const std::string k(key);
+  const std::string parent = k.substr(0, k.rfind('.'));
+  const SceneOption* group = find_option(parent);
+  if (group && group->form == ShortForm::Switch) return {pointer(parent + ".enabled").to_string()};
+  return {};
+}
+
+TEST(OptionTable, EveryNumberAndSwitchIsReadAndWrittenUnderItsKey) {
+  const SceneConfig defaults = load_scene_from_string(kMinimal2d);
+  const SceneJson before = scene_json(defaults);
+  int checked = 0;
+  for (const auto& row : scene_options()) {
+    if (row.kind != OptionKind::Value && row.kind != OptionKind::Required &&
+        row.kind != OptionKind::Alias)
+      continue;
+    SceneConfig probe = defaults;
+    const OptionRef member = row.at(probe);
+    if (std::holds_alternative<ChoiceRef>(member)) continue;  // the enum tests cover choices
+    const SceneJson old_value = before.at(pointer(row.key));
+    bool done = false;
+    for (const double candidate : {0.5, 0.25, 0.75, 3.0, 1.0, 2.0}) {
+      std::string text;
+      if (std::holds_alternative<bool*>(member)) {
+        text = old_value.get<bool>() ? "false" : "true";
+      } else if (std::holds_alternative<Real*>(member)) {
+        if (candidate == old_value.get<double>()) continue;
+        text = std::to_string(candidate);
+      } else {
+        if (std::round(candidate) != candidate || candidate == old_value.get<double>()) continue;
+        text = std::to_string(static_cast<int>(candidate));
+      }
+      SceneConfig s;
+      try {
+        s = load_scene_from_string(kMinimal2d, {std::string(row.key) + "=" + text});
+      } catch (const ConfigError&) {
+        continue;  // outside this row's range: the next candidate
+      }
+      const SceneJson whole = scene_json(s);
+      // Its own member and nothing else (no two rows on one member).
+      std::set<std::string> changed = changed_leaves(before, whole);
+      changed.erase(pointer(row.key).to_string());
+      for (const auto& d : derived_from(row.key)) changed.erase(d);
+      EXPECT_EQ(changed, std::set<std::string>{}) << row.key << "=" << text;
+      const SceneJson after = whole.at(pointer(row.key));
+      if (after.is_boolean()) {
+        EXPECT_EQ(after.get<bool>(), text == "true") << row.key;
+      } else {
+        EXPECT_NEAR(after.get<double>(), std::stod(text), 1e-12) << row.key;
+      }
+      done = true;
+      ++checked;
+      break;
+    }
+    EXPECT_TRUE(done) << row.key << ": no value other than the default was accepted";
+  }
+  // time 6, fluid density/dp/gamma 3, scheme 17 (h_over_dp, coefh, 5 of
+  // viscosity, delta, cfl, xsph 2, shepard_every, tensile_correction 2,
+  // shifting 3), coupling 2, collisions 1.
+  EXPECT_EQ(checked, 6 + 3 + 17 + 2 + 1);
+}
+
+}  // namespace
+}  // namespace floatsph
