@@ -24,9 +24,9 @@
 #include <vector>
 
 #include "bodies/body_engine.h"
+#include "configs/config_enums.h"
 #include "coupling/body_coupling.h"
 #include "coupling/body_shell.h"
-#include "configs/config_enums.h"
 #include "sph/kernels.h"
 
 namespace floatsph {

@@ -95,7 +95,7 @@ coupling: {interval_steps: 1}
   EXPECT_FALSE(c.xsph);
   EXPECT_EQ(c.boundary, BoundaryType::Adami);
   EXPECT_EQ(c.integrator, IntegratorType::PredictorCorrector);  // preset
-  EXPECT_TRUE(c.tensile_correction);                    // preset
+  EXPECT_TRUE(c.tensile_correction);                            // preset
   EXPECT_EQ(s.coupling.interval_steps, 1);
   EXPECT_EQ(s.coupling.force, WrenchMethod::PressureIntegration);  // preset
 }
