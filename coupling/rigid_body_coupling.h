@@ -24,13 +24,12 @@
 #include <vector>
 
 #include "bodies/body_engine.h"
+#include "configs/config_enums.h"
 #include "coupling/body_coupling.h"
 #include "coupling/body_shell.h"
 #include "sph/kernels.h"
 
 namespace floatsph {
-
-enum class WrenchMethod { Pairwise, PressureIntegration };
 
 struct Wrench {
   Vec3 force = Vec3::Zero();

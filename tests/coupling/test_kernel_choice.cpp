@@ -95,16 +95,16 @@ TEST(KernelChoice, SurfacePressureUsesTheScenesKernel) {
 }
 
 TEST(KernelChoice, EveryYamlKernelNameIsASolverKernel) {
-  for (const std::string& name : enum_names<KernelKind>()) {
+  for (const std::string& name : enum_names<KernelType>()) {
     EXPECT_TRUE(kernel_from_name(name).has_value()) << name;
     test::CoupledRun<2> run(kScene, {"scheme.kernel=" + name});
     EXPECT_EQ(kernel_name(run.solver->options().kernel), name);
   }
-  EXPECT_EQ(enum_names<KernelKind>().size(), kernel_names.size());
+  EXPECT_EQ(enum_names<KernelType>().size(), kernel_names.size());
 }
 
 TEST(KernelChoice, EveryYamlViscosityNameIsASolverModel) {
-  for (const std::string& name : enum_names<ViscosityModel>()) {
+  for (const std::string& name : enum_names<ViscosityType>()) {
     test::CoupledRun<2> run(kScene, {"scheme.viscosity.model=" + name});
     int found = 0;
     for (const auto& [type, solver_name] : viscosity_names) {
@@ -114,7 +114,7 @@ TEST(KernelChoice, EveryYamlViscosityNameIsASolverModel) {
     }
     EXPECT_EQ(found, 1) << name;
   }
-  EXPECT_EQ(enum_names<ViscosityModel>().size(), viscosity_names.size());
+  EXPECT_EQ(enum_names<ViscosityType>().size(), viscosity_names.size());
 }
 
 }  // namespace
