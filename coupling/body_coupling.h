@@ -5,7 +5,9 @@
 
 #include "sph/derivatives.h"
 #include "sph/io/csv_series.h"
+#include "sph/fluid_solver.h"
 #include "sph/particle_set.h"
+#include "sph/surface_samples.h"
 
 namespace floatsph {
 
@@ -16,6 +18,9 @@ class BodyCoupling {
   // Places every shell particle (position, velocity, acceleration, normal)
   // from the bodies' poses extrapolated to time t within the interval.
   virtual void place_shells(Real t, ParticleSet<Dim>& ps) = 0;
+  // Places the points where the force pass extrapolates the fluid pressure
+  // for the bodies (Derivatives::surface_pressure) as at time t.
+  virtual void place_surface_samples(Real t, SurfaceSamples<Dim>& samples) const = 0;
   // After each fluid step: accumulates the fluid wrench and, at the end of
   // a coupling interval, advances the body engine.
   virtual void after_fluid_step(Real t, Real dt, const ParticleSet<Dim>& ps,
@@ -27,5 +32,18 @@ class BodyCoupling {
   // Seconds spent in the body engine and shell placement.
   virtual double body_seconds() const = 0;
 };
+
+// Lets the bodies move with the fluid solver: before every force evaluation
+// the shells and the surface samples are placed at the stage time; the
+// shells are placed at t = 0 now.
+template <int Dim>
+void attach_bodies(FluidSolver<Dim>& solver, BodyCoupling<Dim>& bodies) {
+  BodyCoupling<Dim>* b = &bodies;
+  solver.set_boundary_motion([b](Real t, ParticleSet<Dim>& ps, SurfaceSamples<Dim>& samples) {
+    b->place_shells(t, ps);
+    b->place_surface_samples(t, samples);
+  });
+  b->place_shells(0.0, solver.particles());
+}
 
 }  // namespace floatsph

@@ -4,8 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-
-#include "sph/neighbor_grid.h"
+#include <stdexcept>
 
 namespace floatsph {
 
@@ -23,6 +22,10 @@ RigidBodyCoupling<Dim>::RigidBodyCoupling(std::unique_ptr<BodyEngine> engine,
       settings_(settings) {
   settings_.interval_steps = std::max(1, settings_.interval_steps);
   settings_.body_substeps = std::max(1, settings_.body_substeps);
+  for (const BodyShell& sh : shells_) {
+    first_sample_.push_back(sample_count_);
+    sample_count_ += sh.surface_point.size();
+  }
   const int n = body_count();
   start_.resize(n);
   for (int b = 0; b < n; ++b) start_[b] = engine_->state(b);
@@ -75,66 +78,31 @@ void RigidBodyCoupling<Dim>::place_shells(Real t, ParticleSet<Dim>& ps) {
   seconds_ += omp_get_wtime() - t0;
 }
 
-namespace {
-
-template <int Dim, class Kernel>
-void sample_surface_pressures(const ParticleSet<Dim>& ps, const BodyShell& sh, const RigidPose& pose,
-                              const Vec3& gravity, const Kernel& kernel, Real radius,
-                              std::vector<Real>& out) {
-  const std::size_t n = sh.surface_point.size();
-  out.assign(n, 0.0);
-  if (n == 0) return;
-  // Surface points in the world, and the fluid near them.
-  std::vector<Vec<Dim>> xs(n);
-  Vec<Dim> lo = Vec<Dim>::Constant(1e300), hi = Vec<Dim>::Constant(-1e300);
-  for (std::size_t k = 0; k < n; ++k) {
-    xs[k] = from_world3<Dim>(pose.center + pose.rotation * sh.surface_point[k]);
-    lo = lo.cwiseMin(xs[k]), hi = hi.cwiseMax(xs[k]);
-  }
-  lo.array() -= radius, hi.array() += radius;
-  std::vector<int> fluid;
-  std::vector<Vec<Dim>> xf;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (ps.kind[i] != ParticleKind::Fluid) continue;
-    const Vec<Dim>& x = ps.position[i];
-    if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any()) continue;
-    fluid.push_back(static_cast<int>(i));
-    xf.push_back(x);
-  }
-  if (fluid.empty()) return;
-  NeighborGrid<Dim> grid(radius);
-  grid.build(xf);
-  const Vec3& w = pose.angular_velocity;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec3 r = pose.rotation * sh.surface_point[k];
-    const Vec<Dim> ga = from_world3<Dim>(
-        gravity - (pose.acceleration + pose.angular_acceleration.cross(r) + w.cross(w.cross(r))));
-    Real sum_w = 0.0, sum_p = 0.0;
-    grid.for_each_near_point(xs[k], xf, [&](int j, const Vec<Dim>& rsf, Real r2) {
-      const int f = fluid[j];
-      const Real W = kernel.W(std::sqrt(r2));
-      sum_w += W;
-      sum_p += (ps.pressure[f] + ps.density[f] * ga.dot(rsf)) * W;
-    });
-    out[k] = sum_w > 0.0 ? sum_p / sum_w : 0.0;
+template <int Dim>
+void RigidBodyCoupling<Dim>::place_surface_samples(Real t, SurfaceSamples<Dim>& samples) const {
+  samples.clear();
+  if (settings_.method == WrenchMethod::Pairwise && !settings_.reduce_both) return;
+  for (int b = 0; b < body_count(); ++b) {
+    const RigidPose p = pose_at(b, t);
+    const Vec3& w = p.angular_velocity;
+    for (const Vec3& x0 : shells_[b].surface_point) {
+      const Vec3 r = p.rotation * x0;
+      samples.add(from_world3<Dim>(p.center + r),
+                  from_world3<Dim>(p.acceleration + p.angular_acceleration.cross(r) +
+                                   w.cross(w.cross(r))));
+    }
   }
 }
 
-}  // namespace
-
 template <int Dim>
-std::vector<Real> RigidBodyCoupling<Dim>::surface_pressures(const ParticleSet<Dim>& ps, int b,
-                                                            Real t_eval) const {
-  std::vector<Real> p;
-  const RigidPose pose = pose_at(b, t_eval);
-  const Real radius = 2.0 * settings_.h;
-  if (settings_.kernel == KernelType::CubicSpline)
-    sample_surface_pressures(ps, shells_[b], pose, settings_.gravity, CubicSpline<Dim>(settings_.h),
-                             radius, p);
-  else
-    sample_surface_pressures(ps, shells_[b], pose, settings_.gravity, WendlandC2<Dim>(settings_.h),
-                             radius, p);
-  return p;
+std::vector<Real> RigidBodyCoupling<Dim>::surface_pressures(const Derivatives<Dim>& d,
+                                                            int b) const {
+  if (d.surface_pressure.size() != sample_count_)
+    throw std::logic_error(
+        "pressure integration: the force evaluation has no surface pressures (the surface "
+        "samples were not placed, see place_surface_samples)");
+  const auto first = d.surface_pressure.begin() + static_cast<std::ptrdiff_t>(first_sample_[b]);
+  return std::vector<Real>(first, first + static_cast<std::ptrdiff_t>(shells_[b].surface_point.size()));
 }
 
 template <int Dim>
@@ -158,7 +126,7 @@ std::vector<Wrench> RigidBodyCoupling<Dim>::fluid_wrenches(const ParticleSet<Dim
     } else {
       // Seed paper eq. 3: the fluid pushes along -n_outward, N_j the exact
       // geometric normal, a_j the element's share, at the surface point.
-      const std::vector<Real> p = surface_pressures(ps, b, t_eval);
+      const std::vector<Real> p = surface_pressures(d, b);
       for (std::size_t k = 0; k < p.size(); ++k) {
         const Vec3 f = -(p[k] * sh.surface_area[k]) * (Rm * sh.surface_normal[k]);
         wr.force += f;
@@ -175,7 +143,8 @@ void RigidBodyCoupling<Dim>::after_fluid_step(Real t, Real dt, const ParticleSet
                                               const Derivatives<Dim>& d) {
   const double t0 = omp_get_wtime();
   // Both integrators evaluate their last forces at the half step, and update
-  // the fluid velocities with those: the shells stood at t - dt/2.
+  // the fluid velocities with those: the shells and the surface samples
+  // stood at t - dt/2 (see the header on the time level).
   const Real t_eval = t - 0.5 * dt;
   const bool pairwise = settings_.method == WrenchMethod::Pairwise;
   if (pairwise || settings_.reduce_both)

@@ -3,20 +3,30 @@
 // which advances and returns poses; within the interval the shells follow
 // the rigid motion extrapolated from the state at the interval's start.
 //
-// Pressure integration (seed paper eq. 3, F = sum_j p_j a_j N_j) samples
-// the pressure at the surface point x_s of each surface element, from
-// the fluid around it with the hydrostatic correction of Adami et al.
-// (2012): p_s = sum_f (p_f + rho_f (g - a_s) . (x_s - x_f)) W_sf / sum_f W_sf.
-// A shell particle's own pressure would not do: the outer layer is dp/2 inside the
-// surface (a box of height H would feel rho g (H - dp)), and with the
+// Pressure integration (seed paper eq. 3, F = sum_j p_j a_j N_j) takes the
+// pressure at the surface point x_s of each surface element, extrapolated
+// from the fluid around it by the Adami et al. (2012) routine
+// (sph/wall_pressure.h) with the surface point's own acceleration, inside
+// the fluid solver's force pass, on its grid: place_surface_samples hands
+// the points to the solver with the shells, and Derivatives::surface_pressure
+// brings the pressures back. This is so with either boundary treatment. A
+// shell particle's own pressure would not do: the outer layer is dp/2 inside
+// the surface (a box of height H would feel rho g (H - dp)), and with the
 // dynamic boundary it is set by the continuity equation, not by the fluid
 // pressure there (measured in tests/coupling/test_hydrostatic_force.cpp).
 //
-// Momentum: the wrench of a step is taken from the step's last force
-// evaluation (the half step of both integrators), which is the one that
-// updates the fluid velocities, and the engine receives its time integral
-// over the interval. With pairwise forces the body thus gains exactly the
-// impulse the fluid loses (to round-off), whatever the interval.
+// Time level: the wrench of a step, by either method, is taken from the
+// step's last force evaluation, at t_n + dt/2 for both integrators (the
+// symplectic scheme's forces at the half step, the predictor-corrector's
+// corrector derivatives at the half step), which is the one that updates
+// the fluid velocities: the pairwise shell forces and the surface pressures
+// both come from the fluid state x^{n+1/2}, rho^{n+1/2}, with the bodies
+// placed at t_n + dt/2, and the surface normals and moment arms are taken
+// at that placement too.
+//
+// Momentum: the engine receives the wrench's time integral over the
+// interval. With pairwise forces the body thus gains exactly the impulse
+// the fluid loses (to round-off), whatever the interval.
 #pragma once
 
 #include <memory>
@@ -26,7 +36,7 @@
 #include "bodies/body_engine.h"
 #include "coupling/body_coupling.h"
 #include "coupling/body_shell.h"
-#include "sph/kernels.h"
+#include "sph/surface_samples.h"
 
 namespace floatsph {
 
@@ -52,10 +62,6 @@ struct CouplingSettings {
   WrenchMethod method = WrenchMethod::Pairwise;
   int interval_steps = 1;  // fluid steps per body advance
   int body_substeps = 1;   // advance() calls per interval (each subdivided by the engine)
-  Real rho0 = 1000.0;      // fluid rest density (surface pressure of pressure integration)
-  Vec3 gravity = Vec3::Zero();
-  KernelType kernel = KernelType::WendlandC2;  // for the surface pressure
-  Real h = 0.015;
   // Reduce the wrench by both methods every step (last_wrench(b, method)),
   // not only by `method`: for cross-checks.
   bool reduce_both = false;
@@ -69,6 +75,9 @@ class RigidBodyCoupling final : public BodyCoupling<Dim> {
                     std::vector<BodyShell> shells, CouplingSettings settings);
 
   void place_shells(Real t, ParticleSet<Dim>& ps) override;
+  // Every body's surface points at time t, body after body, when pressure
+  // integration is reduced (the scene's method, or reduce_both); else none.
+  void place_surface_samples(Real t, SurfaceSamples<Dim>& samples) const override;
   void after_fluid_step(Real t, Real dt, const ParticleSet<Dim>& ps,
                         const Derivatives<Dim>& d) override;
   void record(Real t, CsvSeries& bodies, CsvSeries& moorings) const override;
@@ -90,18 +99,20 @@ class RigidBodyCoupling final : public BodyCoupling<Dim> {
   RigidPose pose_at(int b, Real t) const;
   void set_reduce_both(bool on) { settings_.reduce_both = on; }
   // The fluid wrench on every body from derivatives evaluated with the
-  // shells placed at time t_eval.
+  // shells and the surface samples placed at time t_eval.
   std::vector<Wrench> fluid_wrenches(const ParticleSet<Dim>& ps, const Derivatives<Dim>& d,
                                      WrenchMethod method, Real t_eval) const;
   // Pressure integration's pressure at each surface element of body b
-  // (BodyShell::surface_point), the body placed as at t_eval.
-  std::vector<Real> surface_pressures(const ParticleSet<Dim>& ps, int b, Real t_eval) const;
+  // (BodyShell::surface_point), from the force evaluation that produced d.
+  std::vector<Real> surface_pressures(const Derivatives<Dim>& d, int b) const;
 
  private:
   std::unique_ptr<BodyEngine> engine_;
   std::vector<std::string> names_, mooring_names_;
   std::vector<int> mooring_bodies_;
   std::vector<BodyShell> shells_;
+  std::vector<std::size_t> first_sample_;  // body b's surface samples start here
+  std::size_t sample_count_ = 0;
   CouplingSettings settings_;
   std::vector<BodyState> start_;  // state at the start of the interval
   Real interval_start_ = 0.0;

@@ -132,9 +132,8 @@ FluidSetup<Dim> build_fluid(const SceneConfig& s) {
   }
   TaitEquationOfState eos{o.rho0, o.c0, o.gamma};
   set_hydrostatic_density<Dim>(ps, eos, o.gravity, o.dp);
-  // Pressures consistent with those densities: the solver computes them only
-  // inside a force evaluation, so the t = 0 probes and snapshot would read 0.
-  for (std::size_t i = 0; i < ps.size(); ++i) ps.pressure[i] = eos.pressure(ps.density[i]);
+  // Their pressures are set by the solver from these densities, once the
+  // bodies have been added (FluidSolver's constructor).
 
   Real lo_z, hi_z;
   fluid_vertical_extent(s, lo_z, hi_z);

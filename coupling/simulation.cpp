@@ -52,11 +52,7 @@ Simulation<Dim>::Simulation(const SceneConfig& scene, const RunOptions& options)
   probes_ = std::move(setup.probes);
   solver_ = std::make_unique<FluidSolver<Dim>>(setup.scheme, std::move(setup.particles));
   solver_->set_bounds(setup.bounds_lo, setup.bounds_hi);
-  if (bodies_) {
-    BodyCoupling<Dim>* b = bodies_.get();
-    solver_->set_boundary_motion([b](Real t, ParticleSet<Dim>& ps) { b->place_shells(t, ps); });
-    b->place_shells(0.0, solver_->particles());
-  }
+  if (bodies_) attach_bodies(*solver_, *bodies_);
   if (solver_->particles().count(ParticleKind::Fluid) == 0)
     throw ConfigError(scene_.source_file, scene_.fluid.blocks_line, "fluid.blocks",
                       "no fluid particles: the blocks hold no lattice node");

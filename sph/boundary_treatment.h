@@ -2,11 +2,15 @@
 // Both feed the same pair loop; they differ only in this per-step pass.
 #pragma once
 
+#include <algorithm>
+#include <optional>
+
 #include "sph/equation_of_state.h"
 #include "sph/neighbor_grid.h"
 #include "sph/pair_loop.h"
 #include "sph/particle_set.h"
 #include "sph/scheme_options.h"
+#include "sph/wall_pressure.h"
 
 namespace floatsph {
 
@@ -27,8 +31,8 @@ struct DynamicBoundary {
 };
 
 // Adami, Hu & Adams (2012), J. Comput. Phys. 231:7057: wall pressure
-// extrapolated from the fluid, p_w = (sum p_f W + (g - a_w) . sum rho_f r_wf W) / sum W,
-// density from the inverse equation of state.
+// extrapolated from the fluid (sph/wall_pressure.h), kept above -0.9 B so
+// that the inverse equation of state gives the wall density.
 struct AdamiBoundary {
   static constexpr bool integrates_density = false;
   template <int Dim, class Kernel>
@@ -39,21 +43,10 @@ struct AdamiBoundary {
 #pragma omp parallel for schedule(static, 256)
     for (int w = 0; w < n; ++w) {
       if (!is_boundary(ps.kind[w])) continue;
-      Real sum_w = 0.0, sum_p = 0.0;
-      Vec<Dim> sum_rho_r = Vec<Dim>::Zero();
-      grid.for_each_neighbor(w, ps.position, [&](int f, const Vec<Dim>& r, Real r2) {
-        if (ps.kind[f] != ParticleKind::Fluid) return;
-        const Real W = kernel.W(std::sqrt(r2));
-        sum_w += W;
-        sum_p += ps.pressure[f] * W;
-        sum_rho_r += (ps.density[f] * W) * r;
-      });
-      if (sum_w > 0.0) {
-        const Real p = (sum_p + (gravity - ps.boundary_acceleration[w]).dot(sum_rho_r)) / sum_w;
-        ps.pressure[w] = std::max(p, p_min);
-      } else {
-        ps.pressure[w] = 0.0;
-      }
+      const Vec<Dim> g_minus_a = gravity - ps.boundary_acceleration[w];
+      const std::optional<Real> p =
+          extrapolated_wall_pressure(ps, grid, kernel, ps.position[w], g_minus_a);
+      ps.pressure[w] = p ? std::max(*p, p_min) : 0.0;
       ps.density[w] = eos.density(ps.pressure[w]);
     }
   }

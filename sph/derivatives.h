@@ -13,6 +13,7 @@ struct Derivatives {
   std::vector<Real> density_rate;      // drho/dt (fluid; boundary with DBC)
   std::vector<Vec<Dim>> xsph;          // XSPH velocity correction (fluid), if enabled
   std::vector<Vec<Dim>> boundary_force;  // force on each body-shell particle from the fluid
+  std::vector<Real> surface_pressure;    // fluid pressure at each SurfaceSamples point
   Real max_acceleration = 0.0;         // max |dv/dt| over fluid particles
   Real max_mu = 0.0;                   // max |h v.r/(r^2+eta^2)| over fluid pairs
 

@@ -17,6 +17,7 @@
 #include "sph/pair_loop.h"
 #include "sph/sps_stress.h"
 #include "sph/viscosity.h"
+#include "sph/wall_pressure.h"
 
 namespace floatsph {
 
@@ -34,11 +35,14 @@ class FluidForces final : public ForceModel<Dim> {
 
   const char* description() const override { return Kernel::name; }
 
+  using ForceModel<Dim>::compute;
   void compute(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
-               Derivatives<Dim>& out) override {
+               const SurfaceSamples<Dim>& samples, Derivatives<Dim>& out) override {
     const int n = static_cast<int>(ps.size());
     out.resize(n, opt_.xsph);
     prepare_pressures(ps, grid);
+    // Pressure integration's surface pressures, from the pressures just set.
+    extrapolate_to_surface_samples(ps, grid, kernel_, opt_.gravity, samples, out.surface_pressure);
     if constexpr (Viscosity::needs_stress) {
       compute_sps_stress(ps, grid, kernel_, opt_.dp, opt_.sps_cs, opt_.sps_ci, tau_over_rho2_);
       visc_.tau_over_rho2 = &tau_over_rho2_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sph/equation_of_state.h"
 #include "sph/kernels.h"
 #include "sph/particle_shifting.h"
 #include "sph/shepard_filter.h"
@@ -19,6 +20,11 @@ FluidSolver<Dim>::FluidSolver(const SchemeOptions<Dim>& options, ParticleSet<Dim
   s.boundary_density = opt_.boundary == BoundaryType::Dbc;
   s.rho0 = opt_.rho0;
   integrator_ = make_integrator<Dim>(opt_.integrator, s);
+  // Here, once the particle set is complete (bodies added, displaced fluid
+  // removed): until the first force evaluation, the t = 0 probes and
+  // snapshot read these.
+  const TaitEquationOfState eos{opt_.rho0, opt_.c0, opt_.gamma};
+  for (std::size_t i = 0; i < ps_.size(); ++i) ps_.pressure[i] = eos.pressure(ps_.density[i]);
   rebuild_grid();
 }
 
@@ -32,13 +38,13 @@ void FluidSolver<Dim>::rebuild_grid() {
 template <int Dim>
 void FluidSolver<Dim>::evaluate(Real t) {
   double t0 = omp_get_wtime();
-  if (motion_) motion_(t, ps_);
+  if (motion_) motion_(t, ps_, samples_);
   double t1 = omp_get_wtime();
   timings_.boundary_motion += t1 - t0;
   grid_.build(ps_.position);
   double t2 = omp_get_wtime();
   timings_.neighbor_search += t2 - t1;
-  forces_->compute(ps_, grid_, d_);
+  forces_->compute(ps_, grid_, samples_, d_);
   timings_.forces += omp_get_wtime() - t2;
 }
 

@@ -13,6 +13,7 @@
 #include "sph/neighbor_grid.h"
 #include "sph/particle_set.h"
 #include "sph/scheme_options.h"
+#include "sph/surface_samples.h"
 
 namespace floatsph {
 
@@ -32,8 +33,13 @@ struct Fault {
 template <int Dim>
 class FluidSolver {
  public:
-  // Called before each force evaluation with the stage time: moves body shells.
-  using BoundaryMotion = std::function<void(Real t, ParticleSet<Dim>&)>;
+  // Called before each force evaluation with the stage time: moves body
+  // shells and places the surface samples the evaluation extrapolates the
+  // fluid pressure to (Derivatives::surface_pressure).
+  using BoundaryMotion = std::function<void(Real t, ParticleSet<Dim>&, SurfaceSamples<Dim>&)>;
+
+  // The particles' initial pressures are those of the equation of state at
+  // their initial densities (the force pass sets them anew each evaluation).
 
   FluidSolver(const SchemeOptions<Dim>& options, ParticleSet<Dim> particles);
 
@@ -41,6 +47,7 @@ class FluidSolver {
   const ParticleSet<Dim>& particles() const { return ps_; }
   const SchemeOptions<Dim>& options() const { return opt_; }
   const Derivatives<Dim>& derivatives() const { return d_; }
+  const SurfaceSamples<Dim>& surface_samples() const { return samples_; }
   const NeighborGrid<Dim>& grid() const { return grid_; }
   const StepTimings& timings() const { return timings_; }
   Real time() const { return t_; }
@@ -73,6 +80,7 @@ class FluidSolver {
   std::unique_ptr<ForceModel<Dim>> forces_;
   std::unique_ptr<Integrator<Dim>> integrator_;
   Derivatives<Dim> d_;
+  SurfaceSamples<Dim> samples_;
   BoundaryMotion motion_;
   StepTimings timings_;
   Vec<Dim> lo_ = Vec<Dim>::Constant(-1e30), hi_ = Vec<Dim>::Constant(1e30);

@@ -8,6 +8,7 @@
 #include "sph/neighbor_grid.h"
 #include "sph/particle_set.h"
 #include "sph/scheme_options.h"
+#include "sph/surface_samples.h"
 
 namespace floatsph {
 
@@ -16,10 +17,16 @@ class ForceModel {
  public:
   virtual ~ForceModel() = default;
   // Computes pressures (equation of state and boundary treatment), then the
-  // accelerations and density rates of every particle, and the fluid force
-  // on every body-shell particle. `grid` must be built on ps.position.
+  // accelerations and density rates of every particle, the fluid force on
+  // every body-shell particle and the fluid pressure extrapolated to every
+  // surface sample (sph/wall_pressure.h), all from the same state. `grid`
+  // must be built on ps.position.
   virtual void compute(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
-                       Derivatives<Dim>& out) = 0;
+                       const SurfaceSamples<Dim>& samples, Derivatives<Dim>& out) = 0;
+  // Without surface samples.
+  void compute(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid, Derivatives<Dim>& out) {
+    compute(ps, grid, SurfaceSamples<Dim>{}, out);
+  }
   virtual const char* description() const = 0;
 };
 

@@ -45,11 +45,7 @@ struct CoupledRun {
     bodies = dynamic_cast<RigidBodyCoupling<Dim>*>(coupling.get());
     solver = std::make_unique<FluidSolver<Dim>>(setup.scheme, std::move(setup.particles));
     solver->set_bounds(setup.bounds_lo, setup.bounds_hi);
-    if (coupling) {
-      BodyCoupling<Dim>* b = coupling.get();
-      solver->set_boundary_motion([b](Real t, ParticleSet<Dim>& ps) { b->place_shells(t, ps); });
-      b->place_shells(0.0, solver->particles());
-    }
+    if (coupling) attach_bodies(*solver, *coupling);
   }
 
   ParticleSet<Dim>& particles() { return solver->particles(); }

@@ -79,8 +79,12 @@ std::array<Real, 2> net_force(const Case& c, const char* placement) {
   auto model = make_force_model(opt);
   NeighborGrid<Dim> grid(2.0 * opt.h);
   grid.build(ps.position);
+  // The surface points of pressure integration, placed as the solver does.
+  run.bodies->set_reduce_both(true);
+  SurfaceSamples<Dim> samples;
+  run.bodies->place_surface_samples(0.0, samples);
   Derivatives<Dim> d;
-  model->compute(ps, grid, d);
+  model->compute(ps, grid, samples, d);
   const Real p = ps.pressure[0];
   EXPECT_GT(p, 100.0);  // a real pressure: c0^2 * 0.01 rho0 ~ 1000 Pa
   std::array<Real, 2> out{};

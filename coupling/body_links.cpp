@@ -1,0 +1,61 @@
+#include "coupling/body_links.h"
+
+#include <numbers>
+#include <stdexcept>
+
+#include "configs/config_error.h"
+
+namespace floatsph {
+namespace {
+
+MooringLine mooring_from(const MooringConfig& m, int body) {
+  MooringLine l;
+  l.name = m.name;
+  l.body = body;
+  l.anchor = m.anchor;
+  l.fairlead = m.fairlead;
+  l.law = m.law == MooringLawChoice::Study      ? MooringLaw::Study
+          : m.law == MooringLawChoice::Bilinear ? MooringLaw::Bilinear
+                                                : MooringLaw::Linear;
+  l.k1 = m.k1, l.k2 = m.k2, l.d1 = m.d1;
+  l.rest_length = m.rest_length;
+  l.damping = m.damping;
+  l.two_sided = m.two_sided;
+  return l;
+}
+
+}  // namespace
+
+MooringRows add_links_to_engine(const SceneConfig& s, const std::map<std::string, int>& index,
+                                BodyEngine& engine) {
+  MooringRows rows;
+  for (const auto& mc : s.moorings) {
+    const int body = index.at(mc.body);
+    try {
+      engine.add_mooring(mooring_from(mc, body));
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(s.source_file, 0, "moorings." + mc.name, e.what());
+    }
+    rows.names.push_back(mc.name);
+    rows.bodies.push_back(body);
+  }
+  for (const auto& j : s.joints) {
+    HingeDescription h;
+    h.name = j.name;
+    h.body_a = index.at(j.body);
+    h.body_b = j.other == "ground" ? -1 : index.at(j.other);
+    h.pivot = j.pivot;
+    h.axis = j.axis;
+    h.stiffness = j.stiffness;
+    h.damping = j.damping;
+    h.rest_angle = j.rest_angle_deg * std::numbers::pi / 180.0;
+    try {
+      engine.add_hinge(h);
+    } catch (const std::exception& e) {
+      throw ConfigError(s.source_file, 0, "joints." + j.name, e.what());
+    }
+  }
+  return rows;
+}
+
+}  // namespace floatsph
