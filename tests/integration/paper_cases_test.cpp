@@ -174,7 +174,7 @@ void check_cylinder_entry_500(const std::vector<std::string>& sets) {
       T.push_back((t[i] - t0) * std::sqrt(kG / D));
       P.push_back((surface - low[i]) / D);
     }
-  const fs::path ref = reference_dir() / "cylinder_entry";
+  const fs::path ref = fs::path(FLOATSPH_REFERENCE_DIR) / "cylinder_entry";
   const auto exp = read_points(ref / "rho500_experimental.csv");
   const auto sph = read_points(ref / "rho500_SPH.csv");
   std::vector<double> sx, sy;
