@@ -87,9 +87,9 @@ void RigidBodyCoupling<Dim>::place_surface_samples(Real t, SurfaceSamples<Dim>& 
     const Vec3& w = p.angular_velocity;
     for (const Vec3& x0 : shells_[b].surface_point) {
       const Vec3 r = p.rotation * x0;
-      samples.add(from_world3<Dim>(p.center + r),
-                  from_world3<Dim>(p.acceleration + p.angular_acceleration.cross(r) +
-                                   w.cross(w.cross(r))));
+      samples.add(
+          from_world3<Dim>(p.center + r),
+          from_world3<Dim>(p.acceleration + p.angular_acceleration.cross(r) + w.cross(w.cross(r))));
     }
   }
 }
@@ -102,7 +102,8 @@ std::vector<Real> RigidBodyCoupling<Dim>::surface_pressures(const Derivatives<Di
         "pressure integration: the force evaluation has no surface pressures (the surface "
         "samples were not placed, see place_surface_samples)");
   const auto first = d.surface_pressure.begin() + static_cast<std::ptrdiff_t>(first_sample_[b]);
-  return std::vector<Real>(first, first + static_cast<std::ptrdiff_t>(shells_[b].surface_point.size()));
+  return std::vector<Real>(first,
+                           first + static_cast<std::ptrdiff_t>(shells_[b].surface_point.size()));
 }
 
 template <int Dim>

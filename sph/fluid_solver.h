@@ -40,7 +40,6 @@ class FluidSolver {
 
   // The particles' initial pressures are those of the equation of state at
   // their initial densities (the force pass sets them anew each evaluation).
-
   FluidSolver(const SchemeOptions<Dim>& options, ParticleSet<Dim> particles);
 
   ParticleSet<Dim>& particles() { return ps_; }
