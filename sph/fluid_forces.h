@@ -16,6 +16,7 @@
 #include "sph/force_model.h"
 #include "sph/pair_loop.h"
 #include "sph/viscosity.h"
+#include "sph/wall_pressure.h"
 
 namespace floatsph {
 
@@ -37,11 +38,14 @@ class FluidForces final : public ForceModel<Dim> {
   ViscosityType viscosity() const override { return Viscosity::type; }
   Real viscous_dt_limit() const override { return viscous_dt_limit_; }
 
+  using ForceModel<Dim>::compute;
   void compute(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
-               Derivatives<Dim>& out) override {
+               const SurfaceSamples<Dim>& samples, Derivatives<Dim>& out) override {
     const int n = static_cast<int>(ps.size());
     out.resize(n, opt_.xsph);
     prepare_pressures(ps, grid);
+    // Pressure integration's surface pressures, from the pressures just set.
+    extrapolate_to_surface_samples(ps, grid, kernel_, opt_.gravity, samples, out.surface_pressure);
     visc_.prepare(ps, grid, kernel_);
     const bool dbc = opt_.boundary == BoundaryType::Dbc;
     Real max_acc = 0.0, max_mu = 0.0;

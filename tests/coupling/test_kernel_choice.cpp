@@ -1,10 +1,10 @@
 // The surface pressure of pressure integration weighs the fluid by the
-// scene's kernel: for each listed kernel, RigidBodyCoupling::surface_pressures
-// on a known non-linear pressure field equals the Shepard interpolation with
-// that kernel and the hydrostatic correction of rigid_body_coupling.h,
-// computed here by brute force, and the two kernels give different values.
-// Every YAML kernel and viscosity name is a solver kernel or model (no
-// fallback in the mapping).
+// scene's kernel: for each listed kernel, the surface pressures that the
+// force pass extrapolates to the body's surface samples (sph/wall_pressure.h)
+// on a known non-linear density field equal the Shepard interpolation with
+// that kernel and the hydrostatic correction, computed here by brute force,
+// and the two kernels give different values. Every YAML kernel and viscosity
+// name is a solver kernel or model (no fallback in the mapping).
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -66,14 +66,18 @@ TEST(KernelChoice, SurfacePressureUsesTheScenesKernel) {
     ASSERT_NE(run.bodies, nullptr);
     const auto& o = run.solver->options();
     EXPECT_EQ(o.kernel, type) << name;
-    EXPECT_EQ(run.bodies->settings().kernel, type) << name;
     ParticleSet<2>& ps = run.particles();
+    // A density field whose pressure (the force pass takes it from the
+    // equation of state) is far from hydrostatic.
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const Vec<2>& x = ps.position[i];
-      ps.pressure[i] = 2000.0 + 3e5 * x[0] * x[0] * x[1] + 400.0 * std::sin(60.0 * x[1]);
-      ps.density[i] = 1000.0 * (1.0 + 0.01 * std::cos(40.0 * x[0]));
+      ps.density[i] = 1000.0 * (1.0 + 0.03 * x[0] * x[0] * x[1] + 0.004 * std::sin(60.0 * x[1]) +
+                                0.002 * std::cos(40.0 * x[0]));
     }
-    const std::vector<Real> got = run.bodies->surface_pressures(ps, 0, 0.0);
+    // One vanishing step: the force pass at the body's surface samples, the
+    // particles as they were (at rest, the step moves nothing measurable).
+    run.solver->step(1e-14);
+    const std::vector<Real> got = run.bodies->surface_pressures(run.solver->derivatives(), 0);
     const std::vector<Real> expected = with_kernel<2>(type, o.h, [&](const auto& k) {
       return surface_pressures_by_hand(ps, run.bodies->shell(0), run.bodies->pose_at(0, 0.0),
                                        o.gravity, k);
