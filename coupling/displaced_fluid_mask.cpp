@@ -43,13 +43,11 @@ void mark_displaced_fluid(const ParticleSet<Dim>& ps, const BodyDescription& d,
 
 template <int Dim>
 void remove_marked_particles(ParticleSet<Dim>& ps, const std::vector<char>& marked) {
-  ParticleSet<Dim> kept;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (marked[i]) continue;
-    kept.add(ps.position[i], ps.velocity[i], ps.density[i], ps.mass[i], ps.kind[i], ps.body[i],
-             ps.boundary_normal[i]);
-  }
-  ps = std::move(kept);
+  std::vector<int> kept;
+  kept.reserve(ps.size());
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (!marked[i]) kept.push_back(static_cast<int>(i));
+  ps.keep(kept);  // every field, through the particle set's one field list
 }
 
 template void mark_displaced_fluid<2>(const ParticleSet<2>&, const BodyDescription&,
