@@ -6,11 +6,8 @@
 
 namespace floatsph {
 
-void read_box(const MapReader& m, int dimension, Vec3& min, Vec3& max) {
-  const Field min_field = m.required("min");
-  const Field max_field = m.required("max");
-  min = min_field.point(dimension);
-  max = max_field.point(dimension);
+void check_box(const Field& min_field, const Field& max_field, const Vec3& min, const Vec3& max,
+               int dimension) {
   for (int axis = 0; axis < 3; ++axis) {
     if (dimension == 2 && axis == 1) continue;
     if (!(max[axis] > min[axis])) {
@@ -18,6 +15,14 @@ void read_box(const MapReader& m, int dimension, Vec3& min, Vec3& max) {
                      max_field.shown() + ")");
     }
   }
+}
+
+void read_box(const MapReader& m, int dimension, Vec3& min, Vec3& max) {
+  const Field min_field = m.required("min");
+  const Field max_field = m.required("max");
+  min = min_field.point(dimension);
+  max = max_field.point(dimension);
+  check_box(min_field, max_field, min, max, dimension);
 }
 
 std::vector<Vec3> read_polygon(const Field& field) {

@@ -1,5 +1,5 @@
 // The domain section: the tank box, 2D polyline walls, the escape margin.
-#include "configs/box_reader.h"
+#include "configs/read_options.h"
 #include "configs/scene_sections.h"
 
 namespace floatsph {
@@ -32,20 +32,15 @@ WallConfig read_wall(const Field& field) {
 }  // namespace
 
 DomainConfig read_domain(const Field& field, int dimension) {
-  MapReader m(field, {"tank", "walls", "bounds_margin"});
-  DomainConfig d;
-  MapReader tank(m.required("tank"), {"min", "max", "open_top", "layers"});
-  read_box(tank, dimension, d.tank.min, d.tank.max);
-  d.tank.open_top = tank.boolean("open_top", false);
-  d.tank.layers = read_layers(tank);
-
+  // The keys, and tank, bounds_margin: configs/scene_options.cpp; walls below.
+  SceneConfig scene;
+  scene.dimension = dimension;
+  read_options(field, "domain", scene);
+  DomainConfig d = scene.domain;
+  const MapReader m(field, option_keys("domain"));
   if (auto f = m.find("walls")) {
     if (dimension != 2) f->fail("polyline walls are 2D only");
     for (const auto& item : f->items()) d.walls.push_back(read_wall(item));
-  }
-  if (auto f = m.find("bounds_margin")) {
-    d.bounds_margin = f->real();
-    f->require(d.bounds_margin > 0, "must be > 0");
   }
   return d;
 }

@@ -9,6 +9,24 @@
 namespace floatsph {
 namespace {
 
+// A list of names, each from `row.names` (when given) and at most once.
+std::vector<std::string> read_names(const Field& field, const SceneOption& row) {
+  std::vector<std::string> names;
+  for (const auto& item : field.items()) {
+    const std::string name = item.text();
+    if (row.names) {
+      bool known = false;
+      for (const auto& allowed : *row.names) known = known || allowed == name;
+      if (!known) fail_choice(item, name, *row.names);
+    }
+    for (const auto& seen : names) {
+      if (seen == name) item.fail(std::string(row.name_noun) + " '" + name + "' is listed twice");
+    }
+    names.push_back(name);
+  }
+  return names;
+}
+
 // Reads one Value, Required or Alias row from `field` and checks its rule.
 void read_value(const Field& field, const SceneOption& row, SceneConfig& scene) {
   Real checked = 0;
@@ -26,8 +44,13 @@ void read_value(const Field& field, const SceneOption& row, SceneConfig& scene) 
         } else if constexpr (std::is_same_v<T, long long*>) {
           *member = field.integer64();
           checked = static_cast<Real>(*member);
-        } else {
+        } else if constexpr (std::is_same_v<T, bool*>) {
           *member = field.boolean();
+        } else if constexpr (std::is_same_v<T, Vec3*>) {
+          *member = field.point(scene.dimension);
+        } else {
+          static_assert(std::is_same_v<T, std::vector<std::string>*>);
+          *member = read_names(field, row);
         }
       },
       row.at(scene));
@@ -70,7 +93,11 @@ void read_options(const Field& field, std::string_view key, SceneConfig& scene) 
     const auto f = m.find(name);
     switch (row->kind) {
       case OptionKind::Group:
-        if (f) read_options(*f, row->key, scene);
+        if (f) {
+          read_options(*f, row->key, scene);
+        } else if (row->required) {
+          m.required(name);
+        }
         break;
       case OptionKind::Required:
         read_value(f ? *f : m.required(name), *row, scene);
@@ -88,6 +115,7 @@ void read_options(const Field& field, std::string_view key, SceneConfig& scene) 
         break;  // not read here
     }
   }
+  if (group->check) group->check(m, scene);
 }
 
 }  // namespace floatsph

@@ -77,26 +77,4 @@ std::vector<ProbeConfig> read_probes(const Field& field, int dimension) {
   return probes;
 }
 
-OutputConfig read_output(const Field& field) {
-  MapReader m(field, {"particles", "fields"});
-  OutputConfig out;
-  out.particles = m.boolean("particles", out.particles);
-  if (auto f = m.find("fields")) {
-    const std::vector<std::string> allowed{"velocity", "pressure", "density", "mass",
-                                           "kind",     "body",     "id",      "normal"};
-    out.fields.clear();
-    for (const auto& item : f->items()) {
-      const std::string name = item.text();
-      bool known = false;
-      for (const auto& a : allowed) known = known || a == name;
-      if (!known) fail_choice(item, name, allowed);
-      for (const auto& seen : out.fields) {
-        if (seen == name) item.fail("field '" + name + "' is listed twice");
-      }
-      out.fields.push_back(name);
-    }
-  }
-  return out;
-}
-
 }  // namespace floatsph

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "configs/box_reader.h"
 #include "configs/yaml_reader.h"
 
 namespace floatsph {
@@ -18,6 +19,12 @@ OptionRef ref(long long& v) {
   return &v;
 }
 OptionRef ref(bool& v) {
+  return &v;
+}
+OptionRef ref(Vec3& v) {
+  return &v;
+}
+OptionRef ref(std::vector<std::string>& v) {
   return &v;
 }
 template <class E>
@@ -62,6 +69,27 @@ SceneOption required(std::string_view key, OptionRef (*at)(SceneConfig&), Rule r
 SceneOption custom(std::string_view key, std::string_view doc) {
   return row(OptionKind::Custom, key, doc);
 }
+
+SceneOption required_group(std::string_view key, std::string_view doc,
+                           void (*check)(const MapReader&, const SceneConfig&)) {
+  SceneOption o = group(key, ShortForm::None, doc);
+  o.required = true;
+  o.check = check;
+  return o;
+}
+
+SceneOption name_list(std::string_view key, OptionRef (*at)(SceneConfig&),
+                      const std::vector<std::string>& names, std::string_view noun,
+                      std::string_view doc) {
+  SceneOption o = value(key, at, Rule{}, doc);
+  o.names = &names;
+  o.name_noun = noun;
+  return o;
+}
+
+// The particle fields a snapshot may hold (positions are always written).
+const std::vector<std::string> kParticleFields{"velocity", "pressure", "density", "mass",
+                                               "kind",     "body",     "id",      "normal"};
 
 SceneOption with_fill(SceneOption o, void (*fill)(SceneConfig&)) {
   o.fill = fill;
@@ -108,6 +136,26 @@ std::vector<SceneOption> build_table() {
                     {[](Real v, const SceneConfig&) { return v >= 1; }, "must be >= 1"},
                     "Tait exponent"));
   t.push_back(custom("fluid.blocks", "regions filled with fluid on the lattice"));
+
+  // domain
+  t.push_back(group("domain", ShortForm::None, "the tank, 2D polyline walls, the escape margin"));
+  t.push_back(required_group("domain.tank", "the tank's fluid-side interior",
+                             [](const MapReader& m, const SceneConfig& s) {
+                               check_box(m.required("min"), m.required("max"), s.domain.tank.min,
+                                         s.domain.tank.max, s.dimension);
+                             }));
+  t.push_back(required("domain.tank.min", FLOATSPH_MEMBER(domain.tank.min), kAny,
+                       "the tank's lowest corner; wall particles go outside [min, max]"));
+  t.push_back(required("domain.tank.max", FLOATSPH_MEMBER(domain.tank.max), kAny,
+                       "the tank's highest corner, above min in every coordinate"));
+  t.push_back(value("domain.tank.open_top", FLOATSPH_MEMBER(domain.tank.open_top), kAny, "no lid"));
+  t.push_back(value("domain.tank.layers", FLOATSPH_MEMBER(domain.tank.layers),
+                    {[](Real v, const SceneConfig&) { return v >= 0 && v <= 20; },
+                     "must be between 0 (auto) and 20"},
+                    "wall particle layers; 0: auto, the kernel support"));
+  t.push_back(custom("domain.walls", "2D polyline walls"));
+  t.push_back(value("domain.bounds_margin", FLOATSPH_MEMBER(domain.bounds_margin), kPositive,
+                    "particles farther than this outside the tank box have escaped"));
 
   // scheme (defaults: the preset, configs/scheme_presets.cpp)
   t.push_back(group("scheme", ShortForm::FirstKey, "numerical scheme; a preset name alone"));
@@ -186,6 +234,13 @@ std::vector<SceneOption> build_table() {
                     {[](Real v, const SceneConfig& s) { return v > 0 && v < s.dimension; },
                      "must be > 0 and < the dimension ({dim})"},
                     "div r below this is the free surface (default dimension - 0.5)"));
+
+  // output
+  t.push_back(group("output", ShortForm::None, "what the snapshots hold"));
+  t.push_back(value("output.particles", FLOATSPH_MEMBER(output.particles), kAny,
+                    "write particles/*.vtu and particles.pvd"));
+  t.push_back(name_list("output.fields", FLOATSPH_MEMBER(output.fields), kParticleFields, "field",
+                        "particle fields in the snapshots (positions always)"));
 
   // coupling (defaults: the preset, configs/scheme_presets.cpp) and collisions
   t.push_back(group("coupling", ShortForm::None, "fluid-body coupling"));

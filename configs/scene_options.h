@@ -1,5 +1,5 @@
-// The scene's option table: every key of the time, fluid, scheme, coupling
-// and collisions sections declared once (key, member, range, one-line doc), in
+// The scene's option table: every key of the time, fluid, domain, scheme,
+// output, coupling and collisions sections declared once (key, member, range, one-line doc), in
 // reading and writing order. The YAML reader (read_options.h), the resolved
 // scene of summary.json (scene_writer.h) and the README check
 // (tests/configs/readme_keys_test.cpp) all walk it. Defaults are the members'
@@ -15,7 +15,8 @@
 
 namespace floatsph {
 
-class Field;  // configs/yaml_reader.h
+class Field;      // configs/yaml_reader.h
+class MapReader;  // configs/yaml_reader.h
 
 // A member of a closed choice (an enum with EnumNames), type-erased.
 struct ChoiceRef {
@@ -24,7 +25,11 @@ struct ChoiceRef {
   void (*read)(const Field& field, void* member) = nullptr;
 };
 
-using OptionRef = std::variant<Real*, int*, long long*, bool*, ChoiceRef>;
+// Vec3*: a point, read as a list of `dimension` numbers ([x, z] in 2D) and
+// written back the same way; std::vector<std::string>*: a list of names, each
+// from the row's `names` and at most once.
+using OptionRef =
+    std::variant<Real*, int*, long long*, bool*, ChoiceRef, Vec3*, std::vector<std::string>*>;
 
 // The allowed values of a number and the rule a failure states
 // ("must be > 0"); "{dim}" in the text stands for the dimension.
@@ -56,8 +61,15 @@ struct SceneOption {
   // Value, Required, Alias: the member it sets.
   OptionRef (*at)(SceneConfig& scene) = nullptr;
   Rule rule;
-  // Group: its short form.
+  // Group: its short form; whether the map must be present (domain.tank); a
+  // check across its keys once they are read (tank.max above tank.min).
   ShortForm form = ShortForm::None;
+  bool required = false;
+  void (*check)(const MapReader& map, const SceneConfig& scene) = nullptr;
+  // A list of names: the allowed ones, and what one is called in the message
+  // for a name given twice ("field 'mass' is listed twice").
+  const std::vector<std::string>* names = nullptr;
+  std::string_view name_noun;
   // Value: the default when absent, from keys read before it (time.output_interval).
   void (*fill)(SceneConfig& scene) = nullptr;
   // Alias: member = value * scale; exclusive with the key `exclusive_with` (same map).

@@ -11,7 +11,7 @@ using namespace tree;
 
 namespace {
 
-SceneJson option_value(const SceneConfig& scene, const SceneOption& row) {
+SceneJson option_value(const SceneConfig& scene, const SceneOption& row, const Ctx& c) {
   // The table's accessors take a mutable scene; nothing is written here.
   SceneConfig& s = const_cast<SceneConfig&>(scene);
   return std::visit(
@@ -21,6 +21,8 @@ SceneJson option_value(const SceneConfig& scene, const SceneOption& row) {
           return txt(member.name(member.member));
         } else if constexpr (std::is_same_v<T, Real*>) {
           return num(*member / (row.scale ? row.scale(scene) : 1.0));
+        } else if constexpr (std::is_same_v<T, Vec3*>) {
+          return vec(*member, c);
         } else {
           return *member;
         }
@@ -51,27 +53,17 @@ SceneJson blocks_tree(const FluidConfig& f, const Ctx& c) {
   return blocks;
 }
 
-SceneJson domain_tree(const DomainConfig& d, const Ctx& c) {
-  SceneJson tank = SceneJson::object();
-  tank["min"] = vec(d.tank.min, c);
-  tank["max"] = vec(d.tank.max, c);
-  tank["open_top"] = d.tank.open_top;
-  tank["layers"] = d.tank.layers;
-  SceneJson out = SceneJson::object();
-  out["tank"] = std::move(tank);
-  if (c.dim == 2) {
-    SceneJson walls = SceneJson::array();
-    for (const auto& w : d.walls) {
-      SceneJson wall = SceneJson::object();
-      wall["points"] = points(w.points, c);
-      wall["closed"] = w.closed;
-      wall["layers"] = w.layers;
-      walls.push_back(std::move(wall));
-    }
-    out["walls"] = std::move(walls);
+// The 2D polyline walls (domain.walls, a Custom row).
+SceneJson walls_tree(const DomainConfig& d, const Ctx& c) {
+  SceneJson walls = SceneJson::array();
+  for (const auto& w : d.walls) {
+    SceneJson wall = SceneJson::object();
+    wall["points"] = points(w.points, c);
+    wall["closed"] = w.closed;
+    wall["layers"] = w.layers;
+    walls.push_back(std::move(wall));
   }
-  out["bounds_margin"] = num(d.bounds_margin);
-  return out;
+  return walls;
 }
 
 SceneJson probe_tree(const ProbeConfig& p, const Ctx& c) {
@@ -99,13 +91,6 @@ SceneJson probe_tree(const ProbeConfig& p, const Ctx& c) {
   return out;
 }
 
-SceneJson output_tree(const OutputConfig& o) {
-  SceneJson out = SceneJson::object();
-  out["particles"] = o.particles;
-  out["fields"] = o.fields;
-  return out;
-}
-
 }  // namespace
 
 namespace tree {
@@ -121,10 +106,10 @@ SceneJson options_tree(const SceneConfig& scene, std::string_view key, const Ctx
         break;
       case OptionKind::Value:
       case OptionKind::Required:
-        out[name] = option_value(scene, *row);
+        out[name] = option_value(scene, *row, c);
         break;
       case OptionKind::Alias:
-        if (c.resolved) out[name] = option_value(scene, *row);
+        if (c.resolved) out[name] = option_value(scene, *row, c);
         break;
       case OptionKind::Derived:
         if (c.resolved) out[name] = num(row->derived(scene));
@@ -154,12 +139,14 @@ SceneJson scene_tree(const SceneConfig& s, TreeMode mode) {
       map["blocks"] = blocks_tree(s.fluid, c);
     }
   });
-  out["domain"] = domain_tree(s.domain, c);
+  out["domain"] = options_tree(s, "domain", c, [&](std::string_view name, SceneJson& map) {
+    if (name == "walls" && c.dim == 2) map["walls"] = walls_tree(s.domain, c);
+  });
   out["scheme"] = options_tree(s, "scheme", c);
   SceneJson probes = SceneJson::array();
   for (const auto& p : s.probes) probes.push_back(probe_tree(p, c));
   out["probes"] = std::move(probes);
-  out["output"] = output_tree(s.output);
+  out["output"] = options_tree(s, "output", c);
   out["bodies"] = bodies_tree(s, c);
   out["moorings"] = moorings_tree(s, c);
   out["joints"] = joints_tree(s, c);

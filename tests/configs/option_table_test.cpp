@@ -63,7 +63,10 @@ TEST(OptionTable, EveryNumberAndSwitchIsReadAndWrittenUnderItsKey) {
       continue;
     SceneConfig probe = defaults;
     const OptionRef member = row.at(probe);
-    if (std::holds_alternative<ChoiceRef>(member)) continue;  // the enum tests cover choices
+    // The enum tests cover choices; points and name lists: the test below.
+    if (std::holds_alternative<ChoiceRef>(member) || std::holds_alternative<Vec3*>(member) ||
+        std::holds_alternative<std::vector<std::string>*>(member))
+      continue;
     const SceneJson old_value = before.at(pointer(row.key));
     bool done = false;
     for (const double candidate : {0.5, 0.25, 0.75, 3.0, 1.0, 2.0}) {
@@ -101,10 +104,79 @@ TEST(OptionTable, EveryNumberAndSwitchIsReadAndWrittenUnderItsKey) {
     }
     EXPECT_TRUE(done) << row.key << ": no value other than the default was accepted";
   }
-  // time 6, fluid density/dp/gamma 3, scheme 17 (h_over_dp, coefh, 5 of
+  // time 6, fluid density/dp/gamma 3, domain tank.open_top/tank.layers/
+  // bounds_margin 3, output.particles 1, scheme 17 (h_over_dp, coefh, 5 of
   // viscosity, delta, cfl, xsph 2, shepard_every, tensile_correction 2,
   // shifting 3), coupling 2, collisions 1.
-  EXPECT_EQ(checked, 6 + 3 + 17 + 2 + 1);
+  EXPECT_EQ(checked, 6 + 3 + 3 + 1 + 17 + 2 + 1);
+}
+
+// "[0.5, -1.25]": the list of a 2D point's written components.
+std::string flow_list(const SceneJson& list) {
+  std::string text = "[";
+  for (const auto& item : list) {
+    if (text.size() > 1) text += ", ";
+    text += item.is_string() ? item.get<std::string>() : std::to_string(item.get<double>());
+  }
+  return text + "]";
+}
+
+// Every point (a list of `dimension` numbers) and list of names of the table
+// is read from its key and written back as such under it.
+TEST(OptionTable, EveryPointAndNameListIsReadAndWrittenUnderItsKey) {
+  const SceneConfig defaults = load_scene_from_string(kMinimal2d);
+  const SceneJson before = scene_json(defaults);
+  std::vector<std::string> checked;
+  for (const auto& row : scene_options()) {
+    if (row.kind != OptionKind::Value && row.kind != OptionKind::Required) continue;
+    SceneConfig probe = defaults;
+    const OptionRef member = row.at(probe);
+    const bool point = std::holds_alternative<Vec3*>(member);
+    if (!point && !std::holds_alternative<std::vector<std::string>*>(member)) continue;
+    const SceneJson old_value = before.at(pointer(row.key));
+    SceneJson expected;
+    SceneConfig s;
+    bool loaded = false;
+    // A point moved by -0.5 or +0.5 in each component (one keeps the fluid
+    // inside the tank); a list of names: its first name dropped, reversed.
+    for (const double shift : {-0.5, 0.5}) {
+      expected = SceneJson::array();
+      if (point) {
+        ASSERT_EQ(old_value.size(), 2u) << row.key;  // [x, z] in 2D
+        for (const auto& c : old_value) expected.push_back(c.get<double>() + shift);
+      } else {
+        ASSERT_GE(old_value.size(), 2u) << row.key;
+        for (std::size_t i = old_value.size() - 1; i >= 1; --i) expected.push_back(old_value[i]);
+      }
+      try {
+        s = load_scene_from_string(kMinimal2d, {std::string(row.key) + "=" + flow_list(expected)});
+      } catch (const ConfigError&) {
+        continue;
+      }
+      loaded = true;
+      break;
+    }
+    ASSERT_TRUE(loaded) << row.key << ": no other value was accepted";
+    const SceneJson whole = scene_json(s);
+    EXPECT_EQ(whole.at(pointer(row.key)), expected) << row.key;
+    std::set<std::string> changed = changed_leaves(before, whole);
+    for (auto it = changed.begin(); it != changed.end();) {
+      it = it->rfind(pointer(row.key).to_string(), 0) == 0 ? changed.erase(it) : std::next(it);
+    }
+    // The tank's size sets the escape margin; its floor, the fluid depth of
+    // the automatic sound speed.
+    if (point) {
+      changed.erase("/domain/bounds_margin");
+      changed.erase("/fluid/sound_speed");
+    }
+    EXPECT_EQ(changed, std::set<std::string>{}) << row.key;
+    checked.push_back(std::string(row.key));
+  }
+  EXPECT_EQ(checked,
+            (std::vector<std::string>{"domain.tank.min", "domain.tank.max", "output.fields"}));
+  // A point of the wrong length and a name given twice are refused.
+  EXPECT_THROW(load_scene_from_string(kMinimal2d, {"domain.tank.max=[4, 0, 3]"}), ConfigError);
+  EXPECT_THROW(load_scene_from_string(kMinimal2d, {"output.fields=[mass, id, mass]"}), ConfigError);
 }
 
 }  // namespace

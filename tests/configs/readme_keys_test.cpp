@@ -83,24 +83,28 @@ TEST(ReadmeKeys, EveryDeclaredKeyIsInTheReadme) {
 
 TEST(ReadmeKeys, TheTableIsWalkedWhole) {
   // The sections the table declares, so that the check above covers them.
-  int scheme = 0, time = 0, fluid = 0, coupling = 0, collisions = 0;
+  int scheme = 0, time = 0, fluid = 0, domain = 0, output = 0, coupling = 0, collisions = 0;
   for (const auto& option : scene_options()) {
     const std::string key(option.key);
     scheme += key.rfind("scheme.", 0) == 0;
     time += key.rfind("time.", 0) == 0;
     fluid += key.rfind("fluid.", 0) == 0;
+    domain += key.rfind("domain.", 0) == 0;
+    output += key.rfind("output.", 0) == 0;
     coupling += key.rfind("coupling.", 0) == 0;
     collisions += key.rfind("collisions.", 0) == 0;
   }
   EXPECT_EQ(scheme, 29);
   EXPECT_EQ(time, 6);
   EXPECT_EQ(fluid, 5);
+  EXPECT_EQ(domain, 7);  // tank, its min/max/open_top/layers, walls, bounds_margin
+  EXPECT_EQ(output, 2);
   EXPECT_EQ(coupling, 4);
   EXPECT_EQ(collisions, 1);
 }
 
 // The check fails when a row is deleted: README without one row each of a
-// scheme key, a key of a switch map and a coupling key.
+// scheme key, a key of a switch map, a coupling key, a point and a list.
 TEST(ReadmeKeys, ADeletedRowIsReported) {
   std::string readme = read_readme();
   auto erase_row = [&](const std::string& start) {
@@ -111,8 +115,11 @@ TEST(ReadmeKeys, ADeletedRowIsReported) {
   erase_row("| `viscosity.nu` |");
   erase_row("| `dt_max` |");
   erase_row("| `coupling.engine` |");
+  erase_row("| `tank.max` |");
+  erase_row("| `fields` |");
   EXPECT_EQ(missing_keys(readme),
-            (std::vector<std::string>{"time.dt_max", "scheme.viscosity.nu", "coupling.engine"}));
+            (std::vector<std::string>{"time.dt_max", "domain.tank.max", "scheme.viscosity.nu",
+                                      "output.fields", "coupling.engine"}));
   // A switch map's key is listed through its parent's `{enabled, epsilon}`.
   std::string no_epsilon = read_readme();
   const std::string xsph_type = "bool or `{enabled, epsilon}` | off, 0.5";
