@@ -14,8 +14,9 @@ namespace floatsph {
 // Reads the Group row `key` (a section such as "scheme", or a nested map such
 // as "scheme.viscosity") from `field` into `scene`: its short form, its keys
 // (unknown ones refused), each value's type and rule, the defaults of absent
-// keys that have a `fill`. Members of absent keys keep their value; Custom
-// keys are left to the caller.
+// keys that have a `fill`, required maps, each map's `check`. Points are read
+// with scene.dimension numbers. Members of absent keys keep their value;
+// Custom keys are left to the caller.
 void read_options(const Field& field, std::string_view key, SceneConfig& scene);
 
 // The keys of the Group row `key`, for a MapReader over the same map.

@@ -44,7 +44,7 @@ enum class OptionKind {
   Required,  // a key without one
   Alias,     // another spelling of a Value, scaled (`coefh`); resolved scene only
   Derived,   // not a key: a derived value written to the resolved scene only
-  Custom,    // a key its section reads and writes itself (fluid.sound_speed, fluid.blocks)
+  Custom,    // a key its section reads and writes itself (fluid.blocks, domain.walls)
 };
 
 // What a lone scalar stands for where a Group's map is expected.
