@@ -12,8 +12,8 @@
 #include "bodies/body_description.h"
 #include "bodies/mooring_law.h"
 #include "bodies/prescribed_motion.h"
-#include "sph/probe_kind.h"
 #include "sph/kernel_dispatch.h"
+#include "sph/probe_kind.h"
 #include "sph/scheme_options.h"
 #include "sph/viscosity_dispatch.h"
 

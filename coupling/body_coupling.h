@@ -4,8 +4,8 @@
 #pragma once
 
 #include "sph/derivatives.h"
-#include "sph/io/binary_stream.h"
 #include "sph/fluid_solver.h"
+#include "sph/io/binary_stream.h"
 #include "sph/io/csv_series.h"
 #include "sph/particle_set.h"
 #include "sph/surface_samples.h"

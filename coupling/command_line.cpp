@@ -75,7 +75,8 @@ void add_run_options(CLI::App& run, RunOptions& o) {
            if (!parse_checkpoint_every(text, o))
              throw CLI::ValidationError("--checkpoint-every",
                                         "--checkpoint-every needs SECONDS (simulated) or "
-                                        "wall:SECONDS, positive; got '" + text + "'");
+                                        "wall:SECONDS, positive; got '" +
+                                            text + "'");
          },
          "write a checkpoint every SECONDS of simulated time, or wall:SECONDS of wall time")
       ->type_name("SECONDS|wall:SECONDS");

@@ -70,8 +70,8 @@ void RigidBodyCoupling<Dim>::place_shells(Real t, ParticleSet<Dim>& ps) {
       const Vec3 r = p.rotation * sh.local[k];
       ps.position[i] = from_world3<Dim>(p.center + r);
       ps.velocity[i] = from_world3<Dim>(p.velocity + w.cross(r));
-      ps.boundary_acceleration[i] = from_world3<Dim>(
-          p.acceleration + p.angular_acceleration.cross(r) + w.cross(w.cross(r)));
+      ps.boundary_acceleration[i] =
+          from_world3<Dim>(p.acceleration + p.angular_acceleration.cross(r) + w.cross(w.cross(r)));
       ps.boundary_normal[i] = from_world3<Dim>(p.rotation * sh.normal[k]);
     }
   }
@@ -109,8 +109,7 @@ std::vector<Real> RigidBodyCoupling<Dim>::surface_pressures(const Derivatives<Di
 template <int Dim>
 std::vector<Wrench> RigidBodyCoupling<Dim>::fluid_wrenches(const ParticleSet<Dim>& ps,
                                                            const Derivatives<Dim>& d,
-                                                           WrenchMethod method,
-                                                           Real t_eval) const {
+                                                           WrenchMethod method, Real t_eval) const {
   std::vector<Wrench> out(body_count());
   for (int b = 0; b < body_count(); ++b) {
     const BodyShell& sh = shells_[b];
@@ -187,10 +186,27 @@ void RigidBodyCoupling<Dim>::record(Real t, CsvSeries& bodies, CsvSeries& moorin
       if (q.dot(start_[b].orientation) < 0.0) q.coeffs() = -q.coeffs();  // same hemisphere
     }
     const Wrench& w = last_[b];
-    bodies.add_row({t, names_[b], p.center[0], p.center[1], p.center[2], q.w(), q.x(), q.y(),
-                    q.z(), p.velocity[0], p.velocity[1], p.velocity[2], p.angular_velocity[0],
-                    p.angular_velocity[1], p.angular_velocity[2], w.force[0], w.force[1],
-                    w.force[2], w.moment[0], w.moment[1], w.moment[2]});
+    bodies.add_row({t,
+                    names_[b],
+                    p.center[0],
+                    p.center[1],
+                    p.center[2],
+                    q.w(),
+                    q.x(),
+                    q.y(),
+                    q.z(),
+                    p.velocity[0],
+                    p.velocity[1],
+                    p.velocity[2],
+                    p.angular_velocity[0],
+                    p.angular_velocity[1],
+                    p.angular_velocity[2],
+                    w.force[0],
+                    w.force[1],
+                    w.force[2],
+                    w.moment[0],
+                    w.moment[1],
+                    w.moment[2]});
   }
   for (int m = 0; m < mooring_count(); ++m) {
     const MooringState s = engine_->mooring_state(m);

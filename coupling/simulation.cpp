@@ -139,8 +139,7 @@ RunResult Simulation<Dim>::run() {
   const ThreadCountScope thread_count(options_.threads);
   output_ = std::make_unique<RunOutput>(options_.out_dir, probe_names(scene_), bodies_ != nullptr,
                                         bodies_ && bodies_->mooring_count() > 0,
-                                        scene_.output.particles,
-                                        vtu_options_from(scene_.output));
+                                        scene_.output.particles, vtu_options_from(scene_.output));
   RunResult r;
   const auto& tc = scene_.time;
   const double wall0 = omp_get_wtime();
@@ -188,13 +187,16 @@ RunResult Simulation<Dim>::run() {
     if (!std::isfinite(dt) || !std::isfinite(t)) {
       // A NaN step would also end the loop (NaN < end is false) as if done.
       char m[256];
-      std::snprintf(m, sizeof m, "unstable at t = %.6g s (step %ld): the time step is not finite (dt = %g s)",
+      std::snprintf(m, sizeof m,
+                    "unstable at t = %.6g s (step %ld): the time step is not finite (dt = %g s)",
                     t_before, solver_->steps(), dt);
       fault = m;
       if (auto f = solver_->check_health()) fault += "; " + f->message;
     } else if (dt < tc.dt_min && !last) {
       char m[256];
-      std::snprintf(m, sizeof m, "unstable at t = %.6g s (step %ld): the time step fell to %.3g s, below time.dt_min = %.3g s",
+      std::snprintf(m, sizeof m,
+                    "unstable at t = %.6g s (step %ld): the time step fell to %.3g s, below "
+                    "time.dt_min = %.3g s",
                     t, solver_->steps(), dt, tc.dt_min);
       fault = m;
     }
@@ -281,10 +283,13 @@ int run_dim(const SceneConfig& scene, RunOptions options, const fs::path& checkp
     fs::remove_all(options.out_dir);
   const auto& ps = sim.solver().particles();
   if (!options.quiet)
-    std::fprintf(stderr, "floatsph: %s, %dD, %zu fluid + %zu wall + %zu body particles, dp = %g m, h = %g m, c0 = %g m/s -> %s\n",
-                 scene.name.c_str(), Dim, ps.count(ParticleKind::Fluid), ps.count(ParticleKind::Wall),
-                 ps.count(ParticleKind::Body), sim.solver().options().dp, sim.solver().options().h,
-                 sim.solver().options().c0, options.out_dir.c_str());
+    std::fprintf(stderr,
+                 "floatsph: %s, %dD, %zu fluid + %zu wall + %zu body particles, dp = %g m, h = %g "
+                 "m, c0 = %g m/s -> %s\n",
+                 scene.name.c_str(), Dim, ps.count(ParticleKind::Fluid),
+                 ps.count(ParticleKind::Wall), ps.count(ParticleKind::Body),
+                 sim.solver().options().dp, sim.solver().options().h, sim.solver().options().c0,
+                 options.out_dir.c_str());
   RunResult r = sim.run();
   // A failed run is an error: its message goes to stderr too (the summary
   // below is on stdout).
@@ -300,9 +305,11 @@ int run_dim(const SceneConfig& scene, RunOptions options, const fs::path& checkp
               r.sim_time, r.steps, r.wall_seconds, r.particle_steps_per_second,
               options.threads > 0 ? options.threads : omp_get_max_threads());
   if (total > 0)
-    std::printf("  time split: neighbour search %.0f%%, forces %.0f%%, update %.0f%%, body shells %.0f%%, other %.1f s\n",
-                100 * tm.neighbor_search / total, 100 * tm.forces / total, 100 * tm.update / total,
-                100 * tm.boundary_motion / total, std::max(0.0, r.wall_seconds - total));
+    std::printf(
+        "  time split: neighbour search %.0f%%, forces %.0f%%, update %.0f%%, body shells %.0f%%, "
+        "other %.1f s\n",
+        100 * tm.neighbor_search / total, 100 * tm.forces / total, 100 * tm.update / total,
+        100 * tm.boundary_motion / total, std::max(0.0, r.wall_seconds - total));
   std::printf("  outputs in %s\n", options.out_dir.c_str());
   return r.exit_code;
 }
@@ -313,11 +320,12 @@ std::string dt_min_problem(const SceneConfig& scene) {
   const Real dt = estimated_first_dt(scene);
   if (dt >= scene.time.dt_min) return "";
   char m[512];
-  std::snprintf(m, sizeof m,
-                "%s: time.dt_min: the estimated time step %.3g s (cfl %g x min(h / c0, sqrt(h / g)) "
-                "with h = %.3g m, c0 = fluid.sound_speed = %.3g m/s) is below time.dt_min = %.3g s",
-                scene.source_file.c_str(), dt, scene.scheme.cfl, smoothing_length(scene),
-                resolve_sound_speed(scene), scene.time.dt_min);
+  std::snprintf(
+      m, sizeof m,
+      "%s: time.dt_min: the estimated time step %.3g s (cfl %g x min(h / c0, sqrt(h / g)) "
+      "with h = %.3g m, c0 = fluid.sound_speed = %.3g m/s) is below time.dt_min = %.3g s",
+      scene.source_file.c_str(), dt, scene.scheme.cfl, smoothing_length(scene),
+      resolve_sound_speed(scene), scene.time.dt_min);
   return m;
 }
 
@@ -331,10 +339,13 @@ int check_dim(const SceneConfig& scene, const RunOptions& options) {
     return 2;
   }
   std::printf("%s: %dD scene is valid\n", scene.name.c_str(), Dim);
-  std::printf("  particles: %zu fluid, %zu wall, %zu body (%zu in all)\n", sim.count(ParticleKind::Fluid),
-              sim.count(ParticleKind::Wall), sim.count(ParticleKind::Body), s.particles().size());
-  std::printf("  dp = %g m, h = %g m, sound speed c0 = %g m/s\n", s.options().dp, s.options().h, s.options().c0);
-  std::printf("  estimated dt = %.3g s, about %.3g steps to t = %g s\n", dt, scene.time.end / dt, scene.time.end);
+  std::printf("  particles: %zu fluid, %zu wall, %zu body (%zu in all)\n",
+              sim.count(ParticleKind::Fluid), sim.count(ParticleKind::Wall),
+              sim.count(ParticleKind::Body), s.particles().size());
+  std::printf("  dp = %g m, h = %g m, sound speed c0 = %g m/s\n", s.options().dp, s.options().h,
+              s.options().c0);
+  std::printf("  estimated dt = %.3g s, about %.3g steps to t = %g s\n", dt, scene.time.end / dt,
+              scene.time.end);
   std::printf("  estimated memory: %.1f MiB\n", sim.memory_estimate() / 1048576.0);
   return 0;
 }
@@ -378,8 +389,10 @@ int run_scene(const RunOptions& options_in) {
     }
   }
   if (checkpoint.empty() && non_empty_dir(options.out_dir) && !options.force) {
-    std::fprintf(stderr, "floatsph: the output folder %s exists and is not empty; use --force to overwrite it\n",
-                 options.out_dir.c_str());
+    std::fprintf(
+        stderr,
+        "floatsph: the output folder %s exists and is not empty; use --force to overwrite it\n",
+        options.out_dir.c_str());
     return 2;
   }
   try {

@@ -113,8 +113,9 @@ std::optional<Fault> FluidSolver<Dim>::check_health() const {
   std::ostringstream m;
   m << "unstable at t = " << t_ << " s (step " << steps_ << ", dt = " << last_dt_
     << " s): fluid particle " << ps_.id[bad] << " has " << what << " at position ["
-    << to_world3<Dim>(ps_.position[bad]).transpose() << "] (x y z), velocity |v| = "
-    << ps_.velocity[bad].norm() << " m/s, density " << ps_.density[bad] << " kg/m3";
+    << to_world3<Dim>(ps_.position[bad]).transpose()
+    << "] (x y z), velocity |v| = " << ps_.velocity[bad].norm() << " m/s, density "
+    << ps_.density[bad] << " kg/m3";
   return Fault{m.str()};
 }
 
