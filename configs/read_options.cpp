@@ -4,6 +4,7 @@
 #include <string>
 #include <type_traits>
 
+#include "configs/entry_options.h"
 #include "configs/scene_options.h"
 
 namespace floatsph {
@@ -27,8 +28,10 @@ std::vector<std::string> read_names(const Field& field, const SceneOption& row) 
   return names;
 }
 
-// Reads one Value, Required or Alias row from `field` and checks its rule.
-void read_value(const Field& field, const SceneOption& row, SceneConfig& scene) {
+// Reads `member` from `field` (a Real scaled by `scale`) and checks `rule`;
+// a list of names against `names`.
+void read_member(const Field& field, OptionRef member_ref, const Rule& rule, Real scale,
+                 const SceneOption* names, const SceneConfig& scene) {
   Real checked = 0;
   std::visit(
       [&](auto member) {
@@ -36,7 +39,7 @@ void read_value(const Field& field, const SceneOption& row, SceneConfig& scene) 
         if constexpr (std::is_same_v<T, ChoiceRef>) {
           member.read(field, member.member);
         } else if constexpr (std::is_same_v<T, Real*>) {
-          *member = field.real() * (row.scale ? row.scale(scene) : 1.0);
+          *member = field.real() * scale;
           checked = *member;
         } else if constexpr (std::is_same_v<T, int*>) {
           *member = field.integer();
@@ -48,13 +51,21 @@ void read_value(const Field& field, const SceneOption& row, SceneConfig& scene) 
           *member = field.boolean();
         } else if constexpr (std::is_same_v<T, Vec3*>) {
           *member = field.point(scene.dimension);
+        } else if constexpr (std::is_same_v<T, std::string*>) {
+          *member = field.text();
         } else {
           static_assert(std::is_same_v<T, std::vector<std::string>*>);
-          *member = read_names(field, row);
+          if (!names) throw std::logic_error("a list of names without its row: " + field.path());
+          *member = read_names(field, *names);
         }
       },
-      row.at(scene));
-  if (row.rule.ok) field.require(row.rule.ok(checked, scene), rule_text(row.rule, scene));
+      member_ref);
+  if (rule.ok) field.require(rule.ok(checked, scene), rule_text(rule, scene));
+}
+
+// Reads one Value, Required or Alias row from `field` and checks its rule.
+void read_value(const Field& field, const SceneOption& row, SceneConfig& scene) {
+  read_member(field, row.at(scene), row.rule, row.scale ? row.scale(scene) : 1.0, &row, scene);
 }
 
 }  // namespace
@@ -117,5 +128,62 @@ void read_options(const Field& field, std::string_view key, SceneConfig& scene) 
   }
   if (group->check) group->check(m, scene);
 }
+
+}  // namespace floatsph
+
+namespace floatsph {
+
+template <class Entry>
+std::vector<std::string> entry_keys(const EntryTable<Entry>& table) {
+  std::vector<std::string> keys;
+  for (const auto& row : table.rows) keys.emplace_back(entry_option_name(row.key));
+  return keys;
+}
+
+template <class Entry>
+void read_entry_options(const MapReader& m, const EntryTable<Entry>& table,
+                        const SceneConfig& scene, Entry& entry,
+                        const std::function<void(std::string_view name)>& custom) {
+  bool refused = false;  // the keys that do not apply, refused once
+  for (const auto& row : table.rows) {
+    const std::string_view name = entry_option_name(row.key);
+    if (row.applies && !row.applies(entry)) {
+      if (!refused) {
+        std::vector<std::string> used;
+        for (const auto& r : table.rows) {
+          if (!r.applies || r.applies(entry)) used.emplace_back(entry_option_name(r.key));
+        }
+        m.only(used, table.refused_for(entry));
+        refused = true;
+      }
+      continue;
+    }
+    const auto f = m.find(name);
+    switch (row.kind) {
+      case OptionKind::Required:
+        read_member(f ? *f : m.required(name), row.at(entry), row.rule, 1.0, nullptr, scene);
+        break;
+      case OptionKind::Value:
+        if (f) read_member(*f, row.at(entry), row.rule, 1.0, nullptr, scene);
+        break;
+      case OptionKind::Custom:
+        custom(name);
+        break;
+      case OptionKind::Group:
+      case OptionKind::Alias:
+      case OptionKind::Derived:
+        throw std::logic_error("not an entry row kind: " + std::string(row.key));
+    }
+  }
+}
+
+template std::vector<std::string> entry_keys(const EntryTable<MooringConfig>&);
+template std::vector<std::string> entry_keys(const EntryTable<JointConfig>&);
+template void read_entry_options(const MapReader&, const EntryTable<MooringConfig>&,
+                                 const SceneConfig&, MooringConfig&,
+                                 const std::function<void(std::string_view)>&);
+template void read_entry_options(const MapReader&, const EntryTable<JointConfig>&,
+                                 const SceneConfig&, JointConfig&,
+                                 const std::function<void(std::string_view)>&);
 
 }  // namespace floatsph

@@ -2,10 +2,12 @@
 // to configs/.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "configs/entry_options.h"
 #include "configs/scene_config.h"
 #include "configs/yaml_reader.h"
 
@@ -21,5 +23,19 @@ void read_options(const Field& field, std::string_view key, SceneConfig& scene);
 
 // The keys of the Group row `key`, for a MapReader over the same map.
 std::vector<std::string> option_keys(std::string_view key);
+
+// The keys of one entry of a list section, for its MapReader.
+template <class Entry>
+std::vector<std::string> entry_keys(const EntryTable<Entry>& table);
+
+// Reads the rows of `table` from one entry's map `m` into `entry`, in row
+// order: each value's type and rule, required keys; a row that does not apply
+// (`applies`) refuses every such key present ("key 'k2' does not apply to a
+// linear mooring (it takes: ...)"); a Custom row calls `custom(name)` at its
+// place. Members of absent Value keys keep their initialiser.
+template <class Entry>
+void read_entry_options(const MapReader& m, const EntryTable<Entry>& table,
+                        const SceneConfig& scene, Entry& entry,
+                        const std::function<void(std::string_view name)>& custom);
 
 }  // namespace floatsph

@@ -4,37 +4,13 @@
 #include <cmath>
 
 #include "configs/box_reader.h"
+#include "configs/option_refs.h"
 #include "configs/yaml_reader.h"
 
 namespace floatsph {
 namespace {
 
-OptionRef ref(Real& v) {
-  return &v;
-}
-OptionRef ref(int& v) {
-  return &v;
-}
-OptionRef ref(long long& v) {
-  return &v;
-}
-OptionRef ref(bool& v) {
-  return &v;
-}
-OptionRef ref(Vec3& v) {
-  return &v;
-}
-OptionRef ref(std::vector<std::string>& v) {
-  return &v;
-}
-template <class E>
-OptionRef ref(E& v) {
-  ChoiceRef c;
-  c.member = &v;
-  c.name = [](const void* m) { return enum_name(*static_cast<const E*>(m)); };
-  c.read = [](const Field& f, void* m) { *static_cast<E*>(m) = f.choice<E>(); };
-  return c;
-}
+using namespace option_refs;
 
 // The member a row sets.
 #define FLOATSPH_MEMBER(expr) [](SceneConfig& s) { return ref(s.expr); }
@@ -96,10 +72,6 @@ SceneOption with_fill(SceneOption o, void (*fill)(SceneConfig&)) {
   return o;
 }
 
-constexpr Rule kAny{};
-constexpr Rule kPositive{[](Real v, const SceneConfig&) { return v > 0; }, "must be > 0"};
-constexpr Rule kNonNegative{[](Real v, const SceneConfig&) { return v >= 0; }, "must be >= 0"};
-constexpr Rule kAtLeastOne{[](Real v, const SceneConfig&) { return v >= 1; }, "must be >= 1"};
 constexpr Rule kHOverDp{[](Real v, const SceneConfig&) { return v >= 0.5 && v <= 4; },
                         "must be between 0.5 and 4"};
 

@@ -26,10 +26,11 @@ struct ChoiceRef {
 };
 
 // Vec3*: a point, read as a list of `dimension` numbers ([x, z] in 2D) and
-// written back the same way; std::vector<std::string>*: a list of names, each
-// from the row's `names` and at most once.
-using OptionRef =
-    std::variant<Real*, int*, long long*, bool*, ChoiceRef, Vec3*, std::vector<std::string>*>;
+// written back the same way; std::string*: a text (a body's name);
+// std::vector<std::string>*: a list of names, each from the row's `names` and
+// at most once.
+using OptionRef = std::variant<Real*, int*, long long*, bool*, ChoiceRef, Vec3*, std::string*,
+                               std::vector<std::string>*>;
 
 // The allowed values of a number and the rule a failure states
 // ("must be > 0"); "{dim}" in the text stands for the dimension.

@@ -19,8 +19,9 @@ SchemeConfig read_scheme(const std::optional<Field>& field, int dimension);
 std::vector<ProbeConfig> read_probes(const Field& field, int dimension);
 OutputConfig read_output(const Field& field);
 std::vector<BodyConfig> read_bodies(const Field& field, int dimension, Preset preset);
-std::vector<MooringConfig> read_moorings(const Field& field, int dimension);
-std::vector<JointConfig> read_joints(const Field& field, int dimension);
+// The scene read so far: its dimension (points) and the rules' context.
+std::vector<MooringConfig> read_moorings(const Field& field, const SceneConfig& scene);
+std::vector<JointConfig> read_joints(const Field& field, const SceneConfig& scene);
 CouplingConfig read_coupling(const Field& field, const CouplingConfig& defaults);
 CollisionsConfig read_collisions(const Field& field);
 

@@ -2,6 +2,7 @@
 
 #include <type_traits>
 
+#include "configs/entry_options.h"
 #include "configs/scene_options.h"
 #include "configs/tree_helpers.h"
 
@@ -11,23 +12,27 @@ using namespace tree;
 
 namespace {
 
-SceneJson option_value(const SceneConfig& scene, const SceneOption& row, const Ctx& c) {
-  // The table's accessors take a mutable scene; nothing is written here.
-  SceneConfig& s = const_cast<SceneConfig&>(scene);
+SceneJson member_json(OptionRef member_ref, Real scale, const Ctx& c) {
   return std::visit(
       [&](auto member) -> SceneJson {
         using T = decltype(member);
         if constexpr (std::is_same_v<T, ChoiceRef>) {
           return txt(member.name(member.member));
         } else if constexpr (std::is_same_v<T, Real*>) {
-          return num(*member / (row.scale ? row.scale(scene) : 1.0));
+          return num(*member / scale);
         } else if constexpr (std::is_same_v<T, Vec3*>) {
           return vec(*member, c);
         } else {
           return *member;
         }
       },
-      row.at(s));
+      member_ref);
+}
+
+SceneJson option_value(const SceneConfig& scene, const SceneOption& row, const Ctx& c) {
+  // The table's accessors take a mutable scene; nothing is written here.
+  SceneConfig& s = const_cast<SceneConfig&>(scene);
+  return member_json(row.at(s), row.scale ? row.scale(scene) : 1.0, c);
 }
 
 SceneJson sound_speed_tree(const FluidConfig& f, const Ctx& c) {
@@ -121,6 +126,29 @@ SceneJson options_tree(const SceneConfig& scene, std::string_view key, const Ctx
   }
   return out;
 }
+
+template <class Entry>
+SceneJson entry_tree(const EntryTable<Entry>& table, const Entry& entry, const Ctx& c,
+                     const std::function<void(std::string_view, SceneJson&)>& custom) {
+  // The table's accessors take a mutable entry; nothing is written here.
+  Entry& e = const_cast<Entry&>(entry);
+  SceneJson out = SceneJson::object();
+  for (const auto& row : table.rows) {
+    if (row.applies && !row.applies(entry)) continue;
+    const std::string name(entry_option_name(row.key));
+    if (row.kind == OptionKind::Custom) {
+      custom(name, out);
+    } else {
+      out[name] = member_json(row.at(e), 1.0, c);
+    }
+  }
+  return out;
+}
+
+template SceneJson entry_tree(const EntryTable<MooringConfig>&, const MooringConfig&, const Ctx&,
+                              const std::function<void(std::string_view, SceneJson&)>&);
+template SceneJson entry_tree(const EntryTable<JointConfig>&, const JointConfig&, const Ctx&,
+                              const std::function<void(std::string_view, SceneJson&)>&);
 
 }  // namespace tree
 

@@ -125,26 +125,9 @@ SceneJson bodies_tree(const SceneConfig& s, const Ctx& c) {
 SceneJson moorings_tree(const SceneConfig& s, const Ctx& c) {
   SceneJson out = SceneJson::array();
   for (const auto& m : s.moorings) {
-    SceneJson line = SceneJson::object();
-    line["name"] = m.name;
-    line["body"] = m.body;
-    line["anchor"] = vec(m.anchor, c);
-    line["fairlead"] = vec(m.fairlead, c);
-    line["law"] = choice(m.law);
-    line["k1"] = num(m.k1);
-    switch (m.law) {
-      case MooringLaw::Study:
-      case MooringLaw::Bilinear:
-        line["k2"] = num(m.k2);
-        line["d1"] = num(m.d1);
-        break;
-      case MooringLaw::Linear:
-        break;
-    }
-    line["rest_length"] = num(m.rest_length);
-    line["damping"] = num(m.damping);
-    line["two_sided"] = m.two_sided;
-    out.push_back(std::move(line));
+    out.push_back(entry_tree(mooring_options(), m, c, [&](std::string_view name, SceneJson& line) {
+      if (name == "name") line["name"] = m.name;
+    }));
   }
   return out;
 }
@@ -152,17 +135,13 @@ SceneJson moorings_tree(const SceneConfig& s, const Ctx& c) {
 SceneJson joints_tree(const SceneConfig& s, const Ctx& c) {
   SceneJson out = SceneJson::array();
   for (const auto& j : s.joints) {
-    SceneJson joint = SceneJson::object();
-    joint["name"] = j.name;
-    joint["type"] = choice(j.type);
-    joint["body"] = j.body;
-    joint["other"] = j.other;
-    joint["pivot"] = vec(j.pivot, c);
-    if (c.dim == 3) joint["axis"] = vec3(j.axis);
-    joint["stiffness"] = num(j.stiffness);
-    joint["damping"] = num(j.damping);
-    joint["rest_angle_deg"] = num(j.rest_angle_deg);
-    out.push_back(std::move(joint));
+    out.push_back(entry_tree(joint_options(), j, c, [&](std::string_view name, SceneJson& joint) {
+      if (name == "name") {
+        joint["name"] = j.name;
+      } else if (name == "axis" && c.dim == 3) {
+        joint["axis"] = vec3(j.axis);
+      }
+    }));
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "configs/entry_options.h"
 #include "configs/scene_config.h"
 #include "configs/scene_tree.h"
 
@@ -58,6 +59,12 @@ inline SceneJson angular(const Vec3& w, const Ctx& c) {
 SceneJson bodies_tree(const SceneConfig& scene, const Ctx& c);
 SceneJson moorings_tree(const SceneConfig& scene, const Ctx& c);
 SceneJson joints_tree(const SceneConfig& scene, const Ctx& c);
+// One entry of a list section from its entry table (configs/entry_options.h):
+// the rows that apply to it, in order; `custom` writes the Custom rows (by
+// name) into the map.
+template <class Entry>
+SceneJson entry_tree(const EntryTable<Entry>& table, const Entry& entry, const Ctx& c,
+                     const std::function<void(std::string_view name, SceneJson& map)>& custom);
 // The Group row `key` of the option table (configs/scene_options.h);
 // `custom` writes the Custom rows (by name) into the map.
 SceneJson options_tree(

@@ -1,0 +1,124 @@
+// The per-entry option tables (configs/entry_options.h): one row per key.
+#include "configs/entry_options.h"
+
+#include "configs/option_refs.h"
+
+namespace floatsph {
+namespace {
+
+using namespace option_refs;
+
+template <class Entry>
+EntryOption<Entry> entry_row(OptionKind kind, std::string_view key, OptionRef (*at)(Entry&),
+                             Rule rule, std::string_view doc) {
+  EntryOption<Entry> o;
+  o.kind = kind;
+  o.key = key;
+  o.at = at;
+  o.rule = rule;
+  o.doc = doc;
+  return o;
+}
+
+template <class Entry>
+EntryOption<Entry> entry_custom(std::string_view key, std::string_view doc) {
+  EntryOption<Entry> o;
+  o.kind = OptionKind::Custom;
+  o.key = key;
+  o.doc = doc;
+  return o;
+}
+
+// The member a row sets.
+#define FLOATSPH_ENTRY(Entry, expr) [](Entry& e) { return ref(e.expr); }
+
+bool bends(const MooringConfig& m) {
+  return m.law != MooringLaw::Linear;
+}
+
+EntryTable<MooringConfig> build_moorings() {
+  using M = MooringConfig;
+  constexpr auto V = OptionKind::Value;
+  constexpr auto R = OptionKind::Required;
+  EntryTable<M> t;
+  t.section = "moorings";
+  t.refused_for = [](const M& m) { return "a " + std::string(enum_name(m.law)) + " mooring"; };
+  t.rows.push_back(entry_custom<M>("moorings[].name", "unique; default line_INDEX"));
+  t.rows.push_back(
+      entry_row<M>(R, "moorings[].body", FLOATSPH_ENTRY(M, body), kAny, "the body it holds"));
+  t.rows.push_back(
+      entry_row<M>(R, "moorings[].anchor", FLOATSPH_ENTRY(M, anchor), kAny, "world, fixed"));
+  t.rows.push_back(entry_row<M>(R, "moorings[].fairlead", FLOATSPH_ENTRY(M, fairlead), kAny,
+                                "on the body, in its shape coordinates"));
+  t.rows.push_back(entry_row<M>(V, "moorings[].law", FLOATSPH_ENTRY(M, law), kAny,
+                                "study, bilinear or linear tension law"));
+  t.rows.push_back(entry_row<M>(R, "moorings[].k1", FLOATSPH_ENTRY(M, k1), kNonNegative,
+                                "N/m (per metre in 2D)"));
+  auto k2 = entry_row<M>(R, "moorings[].k2", FLOATSPH_ENTRY(M, k2), kNonNegative,
+                         "N/m beyond d1; study and bilinear only");
+  k2.applies = bends;
+  t.rows.push_back(k2);
+  auto d1 = entry_row<M>(R, "moorings[].d1", FLOATSPH_ENTRY(M, d1), kPositive,
+                         "m, where k2 takes over; study and bilinear only");
+  d1.applies = bends;
+  t.rows.push_back(d1);
+  t.rows.push_back(entry_row<M>(V, "moorings[].rest_length", FLOATSPH_ENTRY(M, rest_length),
+                                kNonNegative, "d = distance - rest_length"));
+  t.rows.push_back(entry_row<M>(V, "moorings[].damping", FLOATSPH_ENTRY(M, damping), kNonNegative,
+                                "N s/m along the line"));
+  t.rows.push_back(entry_row<M>(V, "moorings[].two_sided", FLOATSPH_ENTRY(M, two_sided), kAny,
+                                "a slack line (d < 0) pushes too"));
+  return t;
+}
+
+EntryTable<JointConfig> build_joints() {
+  using J = JointConfig;
+  constexpr auto V = OptionKind::Value;
+  constexpr auto R = OptionKind::Required;
+  EntryTable<J> t;
+  t.section = "joints";
+  t.rows.push_back(entry_custom<J>("joints[].name", "unique; default joint_INDEX"));
+  t.rows.push_back(entry_row<J>(V, "joints[].type", FLOATSPH_ENTRY(J, type), kAny, "hinge"));
+  t.rows.push_back(
+      entry_row<J>(R, "joints[].body", FLOATSPH_ENTRY(J, body), kAny, "the body it holds"));
+  t.rows.push_back(
+      entry_row<J>(V, "joints[].other", FLOATSPH_ENTRY(J, other), kAny, "a body's name or ground"));
+  t.rows.push_back(
+      entry_row<J>(R, "joints[].pivot", FLOATSPH_ENTRY(J, pivot), kAny, "world, at the start"));
+  t.rows.push_back(entry_custom<J>("joints[].axis", "3D only: world axis, non-zero"));
+  t.rows.push_back(entry_row<J>(V, "joints[].stiffness", FLOATSPH_ENTRY(J, stiffness), kNonNegative,
+                                "rotational spring, N m/rad"));
+  t.rows.push_back(
+      entry_row<J>(V, "joints[].damping", FLOATSPH_ENTRY(J, damping), kNonNegative, "N m s/rad"));
+  t.rows.push_back(entry_row<J>(V, "joints[].rest_angle_deg", FLOATSPH_ENTRY(J, rest_angle_deg),
+                                kAny, "spring rest angle"));
+  return t;
+}
+
+#undef FLOATSPH_ENTRY
+
+}  // namespace
+
+const EntryTable<MooringConfig>& mooring_options() {
+  static const EntryTable<MooringConfig> table = build_moorings();
+  return table;
+}
+
+const EntryTable<JointConfig>& joint_options() {
+  static const EntryTable<JointConfig> table = build_joints();
+  return table;
+}
+
+std::vector<std::string_view> entry_option_keys() {
+  std::vector<std::string_view> keys;
+  for (const auto& row : mooring_options().rows) keys.push_back(row.key);
+  for (const auto& row : joint_options().rows) keys.push_back(row.key);
+  return keys;
+}
+
+std::string_view entry_option_name(std::string_view key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string_view::npos ? key : key.substr(dot + 1);
+}
+
+}  // namespace floatsph
