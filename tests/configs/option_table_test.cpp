@@ -9,6 +9,7 @@
 #include <string>
 #include <variant>
 
+#include "configs/entry_options.h"
 #include "configs/scene_loader.h"
 #include "configs/scene_options.h"
 #include "configs/scene_writer.h"
@@ -177,6 +178,105 @@ TEST(OptionTable, EveryPointAndNameListIsReadAndWrittenUnderItsKey) {
   // A point of the wrong length and a name given twice are refused.
   EXPECT_THROW(load_scene_from_string(kMinimal2d, {"domain.tank.max=[4, 0, 3]"}), ConfigError);
   EXPECT_THROW(load_scene_from_string(kMinimal2d, {"output.fields=[mass, id, mass]"}), ConfigError);
+}
+
+// kMinimal2d with a body held by one bilinear mooring and one hinge.
+const std::string kLinked2d = std::string(kMinimal2d) + R"(bodies:
+  - {name: box, shape: {type: box, size: [0.2, 0.1]}, position: [2, 1.2], density: 500}
+moorings:
+  - {body: box, anchor: [1.5, 0], fairlead: [-0.1, -0.05], k1: 100, k2: 1000, d1: 0.01}
+joints:
+  - {body: box, pivot: [2, 1.2]}
+)";
+
+// Every number and switch of an entry table, set on the first entry by
+// `--set SECTION[0].KEY=VALUE` (a value other than the one in kLinked2d), is
+// written back under /SECTION/0/KEY and changes nothing else. Returns the
+// keys checked.
+template <class Entry>
+std::vector<std::string> round_trip_entry_rows(const EntryTable<Entry>& table) {
+  const SceneJson before = scene_json(load_scene_from_string(kLinked2d));
+  std::vector<std::string> checked;
+  for (const auto& row : table.rows) {
+    if (row.kind != OptionKind::Value && row.kind != OptionKind::Required) continue;
+    Entry probe;
+    const OptionRef member = row.at(probe);
+    const bool is_bool = std::holds_alternative<bool*>(member);
+    if (!is_bool && !std::holds_alternative<Real*>(member)) continue;
+    const std::string name(entry_option_name(row.key));
+    const std::string path = "/" + std::string(table.section) + "/0/" + name;
+    const SceneJson old_value = before.at(nlohmann::ordered_json::json_pointer(path));
+    bool done = false;
+    for (const double candidate : {0.5, 0.25, 3.0, 2.0}) {
+      std::string text;
+      if (is_bool) {
+        text = old_value.get<bool>() ? "false" : "true";
+      } else {
+        if (candidate == old_value.get<double>()) continue;
+        text = std::to_string(candidate);
+      }
+      const std::string set = std::string(table.section) + "[0]." + name + "=" + text;
+      SceneConfig s;
+      try {
+        s = load_scene_from_string(kLinked2d, {set});
+      } catch (const ConfigError&) {
+        continue;  // outside this row's range: the next candidate
+      }
+      const SceneJson whole = scene_json(s);
+      std::set<std::string> changed = changed_leaves(before, whole);
+      changed.erase(path);
+      EXPECT_EQ(changed, std::set<std::string>{}) << set;
+      const SceneJson after = whole.at(nlohmann::ordered_json::json_pointer(path));
+      if (is_bool) {
+        EXPECT_EQ(after.get<bool>(), text == "true") << set;
+      } else {
+        EXPECT_NEAR(after.get<double>(), std::stod(text), 1e-12) << set;
+      }
+      done = true;
+      checked.push_back(name);
+      break;
+    }
+    EXPECT_TRUE(done) << row.key << ": no other value was accepted";
+  }
+  return checked;
+}
+
+TEST(OptionTable, EveryNumberAndSwitchOfAMooringOrJointIsReadAndWrittenUnderItsKey) {
+  EXPECT_EQ(round_trip_entry_rows(mooring_options()),
+            (std::vector<std::string>{"k1", "k2", "d1", "rest_length", "damping", "two_sided"}));
+  EXPECT_EQ(round_trip_entry_rows(joint_options()),
+            (std::vector<std::string>{"stiffness", "damping", "rest_angle_deg"}));
+}
+
+// A mooring's keys are written in the table's order; k2 and d1 only where
+// the law has them, and a linear mooring given k2 is refused naming it.
+TEST(OptionTable, AMooringIsWrittenInTableOrderWithTheKeysOfItsLaw) {
+  const SceneJson bilinear = scene_json(load_scene_from_string(kLinked2d)).at("moorings").at(0);
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : bilinear.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"name", "body", "anchor", "fairlead", "law", "k1", "k2",
+                                            "d1", "rest_length", "damping", "two_sided"}));
+  EXPECT_EQ(bilinear.at("name"), "line_0");
+  EXPECT_EQ(bilinear.at("law"), "bilinear");
+  EXPECT_EQ(bilinear.at("d1"), 0.01);
+
+  std::string linear_scene = kLinked2d;
+  const std::string laws = "k1: 100, k2: 1000, d1: 0.01}";
+  linear_scene.replace(linear_scene.find(laws), laws.size(), "law: linear, k1: 100}");
+  const SceneJson linear = scene_json(load_scene_from_string(linear_scene)).at("moorings").at(0);
+  EXPECT_FALSE(linear.contains("k2"));
+  EXPECT_FALSE(linear.contains("d1"));
+  EXPECT_EQ(linear.at("k1"), 100.0);
+  try {
+    load_scene_from_string(linear_scene, {"moorings[0].k2=5"});
+    ADD_FAILURE() << "k2 on a linear mooring was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'k2' does not apply to a linear mooring (it takes: "
+                                         "name, body, anchor, fairlead, law, k1, rest_length, "
+                                         "damping, two_sided)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

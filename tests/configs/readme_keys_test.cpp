@@ -1,5 +1,6 @@
 // README.md's key tables list every key the option table declares
-// (configs/scene_options.h).
+// (configs/scene_options.h) and every key of the list sections' entry tables
+// (configs/entry_options.h).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "configs/entry_options.h"
 #include "configs/scene_options.h"
 
 namespace floatsph {
@@ -72,6 +74,16 @@ std::vector<std::string> missing_keys(const std::string& readme) {
     }
     if (!listed) missing.push_back(key);
   }
+  // An entry key ("moorings[].k1") is listed by a row named by its key in
+  // the list section's table (### `moorings`: | `k1` |).
+  for (const std::string_view entry_key : entry_option_keys()) {
+    const std::string key(entry_key);
+    const std::string section = key.substr(0, key.find('['));
+    const std::string name(entry_option_name(entry_key));
+    bool listed = false;
+    for (const auto& row : section_rows(readme, section)) listed = listed || row.key == name;
+    if (!listed) missing.push_back(key);
+  }
   return missing;
 }
 
@@ -101,10 +113,22 @@ TEST(ReadmeKeys, TheTableIsWalkedWhole) {
   EXPECT_EQ(output, 2);
   EXPECT_EQ(coupling, 4);
   EXPECT_EQ(collisions, 1);
+  // The list sections' entry tables.
+  int moorings = 0, joints = 0;
+  for (const std::string_view key : entry_option_keys()) {
+    moorings += key.rfind("moorings[].", 0) == 0;
+    joints += key.rfind("joints[].", 0) == 0;
+  }
+  EXPECT_EQ(moorings, 11);  // name, body, anchor, fairlead, law, k1, k2, d1, rest_length,
+                            // damping, two_sided
+  EXPECT_EQ(joints, 9);     // name, type, body, other, pivot, axis, stiffness, damping,
+                            // rest_angle_deg
+  EXPECT_EQ(entry_option_keys().size(), 20u);
 }
 
 // The check fails when a row is deleted: README without one row each of a
-// scheme key, a key of a switch map, a coupling key, a point and a list.
+// scheme key, a key of a switch map, a coupling key, a point, a list, a
+// mooring key and a joint key.
 TEST(ReadmeKeys, ADeletedRowIsReported) {
   std::string readme = read_readme();
   auto erase_row = [&](const std::string& start) {
@@ -117,9 +141,19 @@ TEST(ReadmeKeys, ADeletedRowIsReported) {
   erase_row("| `coupling.engine` |");
   erase_row("| `tank.max` |");
   erase_row("| `fields` |");
+  erase_row("| `d1` |");
+  erase_row("| `rest_angle_deg` |");
   EXPECT_EQ(missing_keys(readme),
             (std::vector<std::string>{"time.dt_max", "domain.tank.max", "scheme.viscosity.nu",
-                                      "output.fields", "coupling.engine"}));
+                                      "output.fields", "coupling.engine", "moorings[].d1",
+                                      "joints[].rest_angle_deg"}));
+  // A joint's `damping` is not listed by the moorings table's `damping`.
+  std::string no_joint_damping = read_readme();
+  const std::string joint_damping = "| `damping` | number | `0` | ≥ 0 | N·m·s/rad |";
+  const auto joint_row = no_joint_damping.find(joint_damping);
+  ASSERT_NE(joint_row, std::string::npos);
+  no_joint_damping.erase(joint_row, joint_damping.size() + 1);
+  EXPECT_EQ(missing_keys(no_joint_damping), std::vector<std::string>{"joints[].damping"});
   // A switch map's key is listed through its parent's `{enabled, epsilon}`.
   std::string no_epsilon = read_readme();
   const std::string xsph_type = "bool or `{enabled, epsilon}` | off, 0.5";
