@@ -32,8 +32,41 @@ EntryOption<Entry> entry_custom(std::string_view key, std::string_view doc) {
 // The member a row sets.
 #define FLOATSPH_ENTRY(Entry, expr) [](Entry& e) { return ref(e.expr); }
 
-bool bends(const MooringConfig& m) {
+bool bends(const MooringConfig& m, const SceneConfig&) {
   return m.law != MooringLaw::Linear;
+}
+
+EntryTable<ProbeConfig> build_probes() {
+  using P = ProbeConfig;
+  EntryTable<P> t;
+  t.section = "probes";
+  t.refused_for = [](const P& p, const SceneConfig& s) {
+    const std::string dim =
+        p.type == ProbeKind::Elevation ? std::to_string(s.dimension) + "D " : "";
+    return "a " + dim + std::string(enum_name(p.type)) + " probe";
+  };
+  t.rows.push_back(entry_custom<P>("probes[].name", "probes.csv column; default TYPE_INDEX"));
+  t.rows.push_back(entry_row<P>(OptionKind::Required, "probes[].type", FLOATSPH_ENTRY(P, type),
+                                kAny, "what it measures"));
+  auto at = entry_row<P>(OptionKind::Required, "probes[].at", FLOATSPH_ENTRY(P, at), kAny,
+                         "pressure: the point");
+  at.applies = [](const P& p, const SceneConfig&) { return p.type == ProbeKind::Pressure; };
+  t.rows.push_back(at);
+  auto x = entry_custom<P>("probes[].x", "elevation: the vertical line at x (3D: or [x, y])");
+  x.applies = [](const P& p, const SceneConfig&) { return p.type == ProbeKind::Elevation; };
+  t.rows.push_back(x);
+  auto y = entry_custom<P>("probes[].y", "3D elevation: the vertical line's y");
+  y.applies = [](const P& p, const SceneConfig& s) {
+    return p.type == ProbeKind::Elevation && s.dimension == 3;
+  };
+  t.rows.push_back(y);
+  auto axis = entry_custom<P>("probes[].axis", "front: the coordinate");
+  axis.applies = [](const P& p, const SceneConfig&) { return p.type == ProbeKind::Front; };
+  t.rows.push_back(axis);
+  auto direction = entry_custom<P>("probes[].direction", "front: largest or smallest coordinate");
+  direction.applies = axis.applies;
+  t.rows.push_back(direction);
+  return t;
 }
 
 EntryTable<MooringConfig> build_moorings() {
@@ -42,7 +75,9 @@ EntryTable<MooringConfig> build_moorings() {
   constexpr auto R = OptionKind::Required;
   EntryTable<M> t;
   t.section = "moorings";
-  t.refused_for = [](const M& m) { return "a " + std::string(enum_name(m.law)) + " mooring"; };
+  t.refused_for = [](const M& m, const SceneConfig&) {
+    return "a " + std::string(enum_name(m.law)) + " mooring";
+  };
   t.rows.push_back(entry_custom<M>("moorings[].name", "unique; default line_INDEX"));
   t.rows.push_back(
       entry_row<M>(R, "moorings[].body", FLOATSPH_ENTRY(M, body), kAny, "the body it holds"));
@@ -99,6 +134,11 @@ EntryTable<JointConfig> build_joints() {
 
 }  // namespace
 
+const EntryTable<ProbeConfig>& probe_options() {
+  static const EntryTable<ProbeConfig> table = build_probes();
+  return table;
+}
+
 const EntryTable<MooringConfig>& mooring_options() {
   static const EntryTable<MooringConfig> table = build_moorings();
   return table;
@@ -111,6 +151,7 @@ const EntryTable<JointConfig>& joint_options() {
 
 std::vector<std::string_view> entry_option_keys() {
   std::vector<std::string_view> keys;
+  for (const auto& row : probe_options().rows) keys.push_back(row.key);
   for (const auto& row : mooring_options().rows) keys.push_back(row.key);
   for (const auto& row : joint_options().rows) keys.push_back(row.key);
   return keys;

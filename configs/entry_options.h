@@ -1,7 +1,7 @@
-// The per-entry option tables of the list sections: every scalar key of one
-// entry of `moorings` and `joints` declared once (key "moorings[].k1",
+// The per-entry option tables of the list sections: every key of one entry
+// of `probes`, `moorings` and `joints` declared once (key "moorings[].k1",
 // member, rule, one-line doc), in reading and writing order. The section
-// readers (read_links.cpp, through read_entry_options), the resolved scene
+// readers (read_probes.cpp, read_links.cpp, through read_entry_options), the resolved scene
 // (scene_tree_bodies.cpp, through entry_tree) and the README check
 // (tests/configs/readme_keys_test.cpp) walk them. Defaults are the entry
 // struct's member initialisers.
@@ -26,10 +26,11 @@ struct EntryOption {
   OptionRef (*at)(Entry& entry) = nullptr;
   Rule rule;
   // nullptr: always. Otherwise the key belongs to the entry only when this
-  // holds for the keys read above it (k2 and d1 of a study or bilinear
-  // mooring); where it does not, the key is refused with the table's
-  // `refused_for` ("key 'k2' does not apply to a linear mooring").
-  bool (*applies)(const Entry& entry) = nullptr;
+  // holds for the keys read above the first such row (k2 and d1 of a study
+  // or bilinear mooring, `at` of a pressure probe); where it does not, the
+  // key is refused with the table's `refused_for` ("key 'k2' does not apply
+  // to a linear mooring").
+  bool (*applies)(const Entry& entry, const SceneConfig& scene) = nullptr;
 };
 
 template <class Entry>
@@ -37,14 +38,15 @@ struct EntryTable {
   std::string_view section;  // "moorings"
   std::vector<EntryOption<Entry>> rows;
   // What an entry is called where a key does not apply to it ("a linear mooring").
-  std::string (*refused_for)(const Entry& entry) = nullptr;
+  std::string (*refused_for)(const Entry& entry, const SceneConfig& scene) = nullptr;
 };
 
+const EntryTable<ProbeConfig>& probe_options();
 const EntryTable<MooringConfig>& mooring_options();
 const EntryTable<JointConfig>& joint_options();
 
 // Every per-entry key of every list section ("moorings[].k1"), sections in
-// scene order, for the README check.
+// scene order (probes, moorings, joints), for the README check.
 std::vector<std::string_view> entry_option_keys();
 
 // "k1" for "moorings[].k1".

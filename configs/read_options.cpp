@@ -144,20 +144,18 @@ template <class Entry>
 void read_entry_options(const MapReader& m, const EntryTable<Entry>& table,
                         const SceneConfig& scene, Entry& entry,
                         const std::function<void(std::string_view name)>& custom) {
-  bool refused = false;  // the keys that do not apply, refused once
+  bool checked = false;  // the keys that do not apply, refused at the first conditional row
   for (const auto& row : table.rows) {
     const std::string_view name = entry_option_name(row.key);
-    if (row.applies && !row.applies(entry)) {
-      if (!refused) {
-        std::vector<std::string> used;
-        for (const auto& r : table.rows) {
-          if (!r.applies || r.applies(entry)) used.emplace_back(entry_option_name(r.key));
-        }
-        m.only(used, table.refused_for(entry));
-        refused = true;
+    if (row.applies && !checked) {
+      std::vector<std::string> used;
+      for (const auto& r : table.rows) {
+        if (!r.applies || r.applies(entry, scene)) used.emplace_back(entry_option_name(r.key));
       }
-      continue;
+      if (used.size() < table.rows.size()) m.only(used, table.refused_for(entry, scene));
+      checked = true;
     }
+    if (row.applies && !row.applies(entry, scene)) continue;
     const auto f = m.find(name);
     switch (row.kind) {
       case OptionKind::Required:
@@ -177,8 +175,12 @@ void read_entry_options(const MapReader& m, const EntryTable<Entry>& table,
   }
 }
 
+template std::vector<std::string> entry_keys(const EntryTable<ProbeConfig>&);
 template std::vector<std::string> entry_keys(const EntryTable<MooringConfig>&);
 template std::vector<std::string> entry_keys(const EntryTable<JointConfig>&);
+template void read_entry_options(const MapReader&, const EntryTable<ProbeConfig>&,
+                                 const SceneConfig&, ProbeConfig&,
+                                 const std::function<void(std::string_view)>&);
 template void read_entry_options(const MapReader&, const EntryTable<MooringConfig>&,
                                  const SceneConfig&, MooringConfig&,
                                  const std::function<void(std::string_view)>&);

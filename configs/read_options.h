@@ -29,8 +29,8 @@ template <class Entry>
 std::vector<std::string> entry_keys(const EntryTable<Entry>& table);
 
 // Reads the rows of `table` from one entry's map `m` into `entry`, in row
-// order: each value's type and rule, required keys; a row that does not apply
-// (`applies`) refuses every such key present ("key 'k2' does not apply to a
+// order: each value's type and rule, required keys; at the first row with an
+// `applies`, the keys of rows that do not apply are refused ("key 'k2' does not apply to a
 // linear mooring (it takes: ...)"); a Custom row calls `custom(name)` at its
 // place. Members of absent Value keys keep their initialiser.
 template <class Entry>

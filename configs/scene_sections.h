@@ -16,7 +16,7 @@ FluidConfig read_fluid(const Field& field, int dimension);
 DomainConfig read_domain(const Field& field, int dimension);
 // `field` may be absent (all preset defaults) or a bare preset name.
 SchemeConfig read_scheme(const std::optional<Field>& field, int dimension);
-std::vector<ProbeConfig> read_probes(const Field& field, int dimension);
+std::vector<ProbeConfig> read_probes(const Field& field, const SceneConfig& scene);
 OutputConfig read_output(const Field& field);
 std::vector<BodyConfig> read_bodies(const Field& field, int dimension, Preset preset);
 // The scene read so far: its dimension (points) and the rules' context.

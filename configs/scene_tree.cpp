@@ -71,29 +71,21 @@ SceneJson walls_tree(const DomainConfig& d, const Ctx& c) {
   return walls;
 }
 
-SceneJson probe_tree(const ProbeConfig& p, const Ctx& c) {
-  SceneJson out = SceneJson::object();
-  out["name"] = p.name;
-  out["type"] = choice(p.type);
-  switch (p.type) {
-    case ProbeKind::Pressure:
-      out["at"] = vec(p.at, c);
-      break;
-    case ProbeKind::Elevation:
+SceneJson probe_tree(const ProbeConfig& p, const SceneConfig& scene, const Ctx& c) {
+  return entry_tree(probe_options(), p, scene, c, [&](std::string_view name, SceneJson& out) {
+    if (name == "name") {
+      out["name"] = p.name;
+    } else if (name == "x") {
       out["x"] = num(p.at.x());
-      if (c.dim == 3) out["y"] = num(p.at.y());
-      break;
-    case ProbeKind::Front: {
+    } else if (name == "y") {
+      out["y"] = num(p.at.y());
+    } else if (name == "axis") {
       const char* axis[] = {"x", "y", "z"};
       out["axis"] = axis[p.axis];
+    } else if (name == "direction") {
       out["direction"] = p.direction > 0 ? "max" : "min";
-      break;
     }
-    case ProbeKind::KineticEnergy:
-    case ProbeKind::Mass:
-      break;
-  }
-  return out;
+  });
 }
 
 }  // namespace
@@ -128,13 +120,14 @@ SceneJson options_tree(const SceneConfig& scene, std::string_view key, const Ctx
 }
 
 template <class Entry>
-SceneJson entry_tree(const EntryTable<Entry>& table, const Entry& entry, const Ctx& c,
+SceneJson entry_tree(const EntryTable<Entry>& table, const Entry& entry, const SceneConfig& scene,
+                     const Ctx& c,
                      const std::function<void(std::string_view, SceneJson&)>& custom) {
   // The table's accessors take a mutable entry; nothing is written here.
   Entry& e = const_cast<Entry&>(entry);
   SceneJson out = SceneJson::object();
   for (const auto& row : table.rows) {
-    if (row.applies && !row.applies(entry)) continue;
+    if (row.applies && !row.applies(entry, scene)) continue;
     const std::string name(entry_option_name(row.key));
     if (row.kind == OptionKind::Custom) {
       custom(name, out);
@@ -145,9 +138,14 @@ SceneJson entry_tree(const EntryTable<Entry>& table, const Entry& entry, const C
   return out;
 }
 
-template SceneJson entry_tree(const EntryTable<MooringConfig>&, const MooringConfig&, const Ctx&,
+template SceneJson entry_tree(const EntryTable<ProbeConfig>&, const ProbeConfig&,
+                              const SceneConfig&, const Ctx&,
                               const std::function<void(std::string_view, SceneJson&)>&);
-template SceneJson entry_tree(const EntryTable<JointConfig>&, const JointConfig&, const Ctx&,
+template SceneJson entry_tree(const EntryTable<MooringConfig>&, const MooringConfig&,
+                              const SceneConfig&, const Ctx&,
+                              const std::function<void(std::string_view, SceneJson&)>&);
+template SceneJson entry_tree(const EntryTable<JointConfig>&, const JointConfig&,
+                              const SceneConfig&, const Ctx&,
                               const std::function<void(std::string_view, SceneJson&)>&);
 
 }  // namespace tree
@@ -172,7 +170,7 @@ SceneJson scene_tree(const SceneConfig& s, TreeMode mode) {
   });
   out["scheme"] = options_tree(s, "scheme", c);
   SceneJson probes = SceneJson::array();
-  for (const auto& p : s.probes) probes.push_back(probe_tree(p, c));
+  for (const auto& p : s.probes) probes.push_back(probe_tree(p, s, c));
   out["probes"] = std::move(probes);
   out["output"] = options_tree(s, "output", c);
   out["bodies"] = bodies_tree(s, c);

@@ -125,9 +125,10 @@ SceneJson bodies_tree(const SceneConfig& s, const Ctx& c) {
 SceneJson moorings_tree(const SceneConfig& s, const Ctx& c) {
   SceneJson out = SceneJson::array();
   for (const auto& m : s.moorings) {
-    out.push_back(entry_tree(mooring_options(), m, c, [&](std::string_view name, SceneJson& line) {
-      if (name == "name") line["name"] = m.name;
-    }));
+    out.push_back(
+        entry_tree(mooring_options(), m, s, c, [&](std::string_view name, SceneJson& line) {
+          if (name == "name") line["name"] = m.name;
+        }));
   }
   return out;
 }
@@ -135,13 +136,14 @@ SceneJson moorings_tree(const SceneConfig& s, const Ctx& c) {
 SceneJson joints_tree(const SceneConfig& s, const Ctx& c) {
   SceneJson out = SceneJson::array();
   for (const auto& j : s.joints) {
-    out.push_back(entry_tree(joint_options(), j, c, [&](std::string_view name, SceneJson& joint) {
-      if (name == "name") {
-        joint["name"] = j.name;
-      } else if (name == "axis" && c.dim == 3) {
-        joint["axis"] = vec3(j.axis);
-      }
-    }));
+    out.push_back(
+        entry_tree(joint_options(), j, s, c, [&](std::string_view name, SceneJson& joint) {
+          if (name == "name") {
+            joint["name"] = j.name;
+          } else if (name == "axis" && c.dim == 3) {
+            joint["axis"] = vec3(j.axis);
+          }
+        }));
   }
   return out;
 }

@@ -63,7 +63,8 @@ SceneJson joints_tree(const SceneConfig& scene, const Ctx& c);
 // the rows that apply to it, in order; `custom` writes the Custom rows (by
 // name) into the map.
 template <class Entry>
-SceneJson entry_tree(const EntryTable<Entry>& table, const Entry& entry, const Ctx& c,
+SceneJson entry_tree(const EntryTable<Entry>& table, const Entry& entry, const SceneConfig& scene,
+                     const Ctx& c,
                      const std::function<void(std::string_view name, SceneJson& map)>& custom);
 // The Group row `key` of the option table (configs/scene_options.h);
 // `custom` writes the Custom rows (by name) into the map.
