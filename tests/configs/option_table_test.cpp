@@ -279,5 +279,35 @@ TEST(OptionTable, AMooringIsWrittenInTableOrderWithTheKeysOfItsLaw) {
   }
 }
 
+// A probe is written with the rows that apply to its type, in the table's
+// order, and a pressure probe's point round-trips under probes[0].at.
+TEST(OptionTable, AProbeIsWrittenWithTheKeysOfItsType) {
+  const std::string scene = std::string(kMinimal2d) + R"(probes:
+  - {type: pressure, at: [0.5, 0.25]}
+  - {name: eta, type: elevation, x: 0.75}
+  - {type: front, direction: min}
+  - {type: mass}
+)";
+  const SceneJson probes = scene_json(load_scene_from_string(scene)).at("probes");
+  auto keys = [&](std::size_t i) {
+    std::vector<std::string> out;
+    for (const auto& [key, value] : probes.at(i).items()) out.push_back(key);
+    return out;
+  };
+  EXPECT_EQ(keys(0), (std::vector<std::string>{"name", "type", "at"}));
+  EXPECT_EQ(keys(1), (std::vector<std::string>{"name", "type", "x"}));
+  EXPECT_EQ(keys(2), (std::vector<std::string>{"name", "type", "axis", "direction"}));
+  EXPECT_EQ(keys(3), (std::vector<std::string>{"name", "type"}));
+  EXPECT_EQ(probes.at(0).at("name"), "pressure_0");
+  EXPECT_EQ(probes.at(0).at("at"), SceneJson::array({0.5, 0.25}));
+  EXPECT_EQ(probes.at(1).at("x"), 0.75);
+  EXPECT_EQ(probes.at(2).at("axis"), "x");
+  EXPECT_EQ(probes.at(2).at("direction"), "min");
+  const SceneJson moved =
+      scene_json(load_scene_from_string(scene, {"probes[0].at=[1.5, 0.75]"})).at("probes");
+  EXPECT_EQ(moved.at(0).at("at"), SceneJson::array({1.5, 0.75}));
+  EXPECT_EQ(moved.at(1), probes.at(1));
+}
+
 }  // namespace
 }  // namespace floatsph

@@ -114,21 +114,23 @@ TEST(ReadmeKeys, TheTableIsWalkedWhole) {
   EXPECT_EQ(coupling, 4);
   EXPECT_EQ(collisions, 1);
   // The list sections' entry tables.
-  int moorings = 0, joints = 0;
+  int probes = 0, moorings = 0, joints = 0;
   for (const std::string_view key : entry_option_keys()) {
+    probes += key.rfind("probes[].", 0) == 0;
     moorings += key.rfind("moorings[].", 0) == 0;
     joints += key.rfind("joints[].", 0) == 0;
   }
+  EXPECT_EQ(probes, 7);     // name, type, at, x, y, axis, direction
   EXPECT_EQ(moorings, 11);  // name, body, anchor, fairlead, law, k1, k2, d1, rest_length,
                             // damping, two_sided
   EXPECT_EQ(joints, 9);     // name, type, body, other, pivot, axis, stiffness, damping,
                             // rest_angle_deg
-  EXPECT_EQ(entry_option_keys().size(), 20u);
+  EXPECT_EQ(entry_option_keys().size(), 27u);
 }
 
 // The check fails when a row is deleted: README without one row each of a
 // scheme key, a key of a switch map, a coupling key, a point, a list, a
-// mooring key and a joint key.
+// probe key, a mooring key and a joint key.
 TEST(ReadmeKeys, ADeletedRowIsReported) {
   std::string readme = read_readme();
   auto erase_row = [&](const std::string& start) {
@@ -141,12 +143,13 @@ TEST(ReadmeKeys, ADeletedRowIsReported) {
   erase_row("| `coupling.engine` |");
   erase_row("| `tank.max` |");
   erase_row("| `fields` |");
+  erase_row("| `at` |");
   erase_row("| `d1` |");
   erase_row("| `rest_angle_deg` |");
   EXPECT_EQ(missing_keys(readme),
             (std::vector<std::string>{"time.dt_max", "domain.tank.max", "scheme.viscosity.nu",
-                                      "output.fields", "coupling.engine", "moorings[].d1",
-                                      "joints[].rest_angle_deg"}));
+                                      "output.fields", "coupling.engine", "probes[].at",
+                                      "moorings[].d1", "joints[].rest_angle_deg"}));
   // A joint's `damping` is not listed by the moorings table's `damping`.
   std::string no_joint_damping = read_readme();
   const std::string joint_damping = "| `damping` | number | `0` | ≥ 0 | N·m·s/rad |";
