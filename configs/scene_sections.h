@@ -16,11 +16,12 @@ FluidConfig read_fluid(const Field& field, int dimension);
 DomainConfig read_domain(const Field& field, int dimension);
 // `field` may be absent (all preset defaults) or a bare preset name.
 SchemeConfig read_scheme(const std::optional<Field>& field, int dimension);
-std::vector<ProbeConfig> read_probes(const Field& field, int dimension);
+std::vector<ProbeConfig> read_probes(const Field& field, const SceneConfig& scene);
 OutputConfig read_output(const Field& field);
 std::vector<BodyConfig> read_bodies(const Field& field, int dimension, Preset preset);
-std::vector<MooringConfig> read_moorings(const Field& field, int dimension);
-std::vector<JointConfig> read_joints(const Field& field, int dimension);
+// The scene read so far: its dimension (points) and the rules' context.
+std::vector<MooringConfig> read_moorings(const Field& field, const SceneConfig& scene);
+std::vector<JointConfig> read_joints(const Field& field, const SceneConfig& scene);
 CouplingConfig read_coupling(const Field& field, const CouplingConfig& defaults);
 CollisionsConfig read_collisions(const Field& field);
 
