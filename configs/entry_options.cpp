@@ -69,6 +69,65 @@ EntryTable<ProbeConfig> build_probes() {
   return t;
 }
 
+constexpr Rule kFraction{[](Real v, const SceneConfig&) { return v >= 0 && v <= 1; },
+                         "must be between 0 and 1"};
+constexpr Rule kShellLayers{[](Real v, const SceneConfig&) { return v >= 0 && v <= 20; },
+                            "must be between 0 (auto) and 20"};
+
+EntryTable<BodyConfig> build_bodies() {
+  using B = BodyConfig;
+  EntryTable<B> t;
+  t.section = "bodies";
+  t.rows.push_back(entry_custom<B>("bodies[].name", "unique, not ground; default body_INDEX"));
+  t.rows.push_back(entry_custom<B>("bodies[].shape", "its type and the keys of that type"));
+  t.rows.push_back(entry_row<B>(OptionKind::Required, "bodies[].position",
+                                FLOATSPH_ENTRY(B, position), kAny,
+                                "world position of the centre of mass"));
+  t.rows.push_back(entry_custom<B>("bodies[].angle_deg", "2D only: counter-clockwise turn"));
+  t.rows.push_back(entry_custom<B>("bodies[].orientation", "3D only: angles or a quaternion"));
+  t.rows.push_back(entry_custom<B>("bodies[].density", "give density or mass, exactly one"));
+  t.rows.push_back(entry_custom<B>("bodies[].mass", "total mass (per metre in 2D)"));
+  t.rows.push_back(
+      entry_custom<B>("bodies[].center_of_mass", "in shape coordinates; default the centroid"));
+  t.rows.push_back(entry_custom<B>("bodies[].inertia", "about the centre of mass, body axes"));
+  t.rows.push_back(entry_row<B>(OptionKind::Value, "bodies[].motion", FLOATSPH_ENTRY(B, motion),
+                                kAny, "fixed, prescribed or free"));
+  t.rows.push_back(entry_custom<B>("bodies[].velocity", "initial (free) or constant (prescribed)"));
+  t.rows.push_back(entry_custom<B>("bodies[].angular_velocity", "rad/s; 2D: a number"));
+  t.rows.push_back(entry_custom<B>("bodies[].prescribed", "used when motion: prescribed"));
+  t.rows.push_back(entry_custom<B>("bodies[].dofs", "free degrees of freedom of a free body"));
+  auto contact = entry_custom<B>("bodies[].contact", "Bullet contact: restitution, friction");
+  contact.kind = OptionKind::Group;
+  t.rows.push_back(contact);
+  auto shell = entry_custom<B>("bodies[].shell", "boundary particles: placement, layers");
+  shell.kind = OptionKind::Group;
+  t.rows.push_back(shell);
+  return t;
+}
+
+EntryTable<ContactConfig> build_contact() {
+  using C = ContactConfig;
+  EntryTable<C> t;
+  t.section = "bodies";
+  t.rows.push_back(entry_row<C>(OptionKind::Value, "bodies[].contact.restitution",
+                                FLOATSPH_ENTRY(C, restitution), kFraction, "0 to 1"));
+  t.rows.push_back(entry_row<C>(OptionKind::Value, "bodies[].contact.friction",
+                                FLOATSPH_ENTRY(C, friction), kNonNegative, "Coulomb coefficient"));
+  return t;
+}
+
+EntryTable<ShellConfig> build_shell() {
+  using S = ShellConfig;
+  EntryTable<S> t;
+  t.section = "bodies";
+  t.rows.push_back(entry_row<S>(OptionKind::Value, "bodies[].shell.placement",
+                                FLOATSPH_ENTRY(S, placement), kAny,
+                                "lattice or surface; default from the preset"));
+  t.rows.push_back(entry_row<S>(OptionKind::Value, "bodies[].shell.layers",
+                                FLOATSPH_ENTRY(S, layers), kShellLayers, "0 = auto"));
+  return t;
+}
+
 EntryTable<MooringConfig> build_moorings() {
   using M = MooringConfig;
   constexpr auto V = OptionKind::Value;
@@ -134,6 +193,21 @@ EntryTable<JointConfig> build_joints() {
 
 }  // namespace
 
+const EntryTable<BodyConfig>& body_options() {
+  static const EntryTable<BodyConfig> table = build_bodies();
+  return table;
+}
+
+const EntryTable<ContactConfig>& contact_options() {
+  static const EntryTable<ContactConfig> table = build_contact();
+  return table;
+}
+
+const EntryTable<ShellConfig>& shell_options() {
+  static const EntryTable<ShellConfig> table = build_shell();
+  return table;
+}
+
 const EntryTable<ProbeConfig>& probe_options() {
   static const EntryTable<ProbeConfig> table = build_probes();
   return table;
@@ -152,6 +226,11 @@ const EntryTable<JointConfig>& joint_options() {
 std::vector<std::string_view> entry_option_keys() {
   std::vector<std::string_view> keys;
   for (const auto& row : probe_options().rows) keys.push_back(row.key);
+  for (const auto& row : body_options().rows) {
+    if (row.kind != OptionKind::Group) keys.push_back(row.key);
+  }
+  for (const auto& row : contact_options().rows) keys.push_back(row.key);
+  for (const auto& row : shell_options().rows) keys.push_back(row.key);
   for (const auto& row : mooring_options().rows) keys.push_back(row.key);
   for (const auto& row : joint_options().rows) keys.push_back(row.key);
   return keys;
@@ -160,6 +239,11 @@ std::vector<std::string_view> entry_option_keys() {
 std::string_view entry_option_name(std::string_view key) {
   const auto dot = key.rfind('.');
   return dot == std::string_view::npos ? key : key.substr(dot + 1);
+}
+
+std::string_view entry_option_below(std::string_view key) {
+  const auto at = key.find("[].");
+  return at == std::string_view::npos ? key : key.substr(at + 3);
 }
 
 }  // namespace floatsph

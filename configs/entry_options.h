@@ -1,5 +1,5 @@
 // The per-entry option tables of the list sections: every key of one entry
-// of `probes`, `moorings` and `joints` declared once (key "moorings[].k1",
+// of `probes`, `bodies`, `moorings` and `joints` declared once (key "moorings[].k1",
 // member, rule, one-line doc), in reading and writing order. The section
 // readers (read_probes.cpp, read_links.cpp, through read_entry_options), the resolved scene
 // (scene_tree_bodies.cpp, through entry_tree) and the README check
@@ -18,8 +18,10 @@ namespace floatsph {
 
 template <class Entry>
 struct EntryOption {
-  // Value, Required, or Custom (read and written by the section itself, at
-  // this row's place: an entry's name, a joint's axis).
+  // Value, Required, Custom (read and written by the section itself, at
+  // this row's place: an entry's name, a joint's axis) or Group (a map of
+  // the entry with its own table, read and written by the section: a
+  // body's contact; the README lists its keys, not the map).
   OptionKind kind = OptionKind::Value;
   std::string_view key;  // "moorings[].k1"
   std::string_view doc;  // one line, as in the README
@@ -41,15 +43,24 @@ struct EntryTable {
   std::string (*refused_for)(const Entry& entry, const SceneConfig& scene) = nullptr;
 };
 
+const EntryTable<BodyConfig>& body_options();
+// The maps of a body entry (its Group rows `contact` and `shell`).
+const EntryTable<ContactConfig>& contact_options();
+const EntryTable<ShellConfig>& shell_options();
 const EntryTable<ProbeConfig>& probe_options();
 const EntryTable<MooringConfig>& mooring_options();
 const EntryTable<JointConfig>& joint_options();
 
-// Every per-entry key of every list section ("moorings[].k1"), sections in
-// scene order (probes, moorings, joints), for the README check.
+// Every per-entry key of every list section ("moorings[].k1",
+// "bodies[].contact.friction"; not the Group rows), sections in scene order
+// (probes, bodies, moorings, joints), for the README check.
 std::vector<std::string_view> entry_option_keys();
 
 // "k1" for "moorings[].k1".
 std::string_view entry_option_name(std::string_view key);
+
+// The key below its list section: "contact.friction" for
+// "bodies[].contact.friction".
+std::string_view entry_option_below(std::string_view key);
 
 }  // namespace floatsph

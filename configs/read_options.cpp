@@ -165,9 +165,9 @@ void read_entry_options(const MapReader& m, const EntryTable<Entry>& table,
         if (f) read_member(*f, row.at(entry), row.rule, 1.0, nullptr, scene);
         break;
       case OptionKind::Custom:
+      case OptionKind::Group:
         custom(name);
         break;
-      case OptionKind::Group:
       case OptionKind::Alias:
       case OptionKind::Derived:
         throw std::logic_error("not an entry row kind: " + std::string(row.key));
@@ -176,8 +176,20 @@ void read_entry_options(const MapReader& m, const EntryTable<Entry>& table,
 }
 
 template std::vector<std::string> entry_keys(const EntryTable<ProbeConfig>&);
+template std::vector<std::string> entry_keys(const EntryTable<ShellConfig>&);
+template std::vector<std::string> entry_keys(const EntryTable<ContactConfig>&);
+template std::vector<std::string> entry_keys(const EntryTable<BodyConfig>&);
 template std::vector<std::string> entry_keys(const EntryTable<MooringConfig>&);
 template std::vector<std::string> entry_keys(const EntryTable<JointConfig>&);
+template void read_entry_options(const MapReader&, const EntryTable<BodyConfig>&,
+                                 const SceneConfig&, BodyConfig&,
+                                 const std::function<void(std::string_view)>&);
+template void read_entry_options(const MapReader&, const EntryTable<ContactConfig>&,
+                                 const SceneConfig&, ContactConfig&,
+                                 const std::function<void(std::string_view)>&);
+template void read_entry_options(const MapReader&, const EntryTable<ShellConfig>&,
+                                 const SceneConfig&, ShellConfig&,
+                                 const std::function<void(std::string_view)>&);
 template void read_entry_options(const MapReader&, const EntryTable<ProbeConfig>&,
                                  const SceneConfig&, ProbeConfig&,
                                  const std::function<void(std::string_view)>&);

@@ -57,7 +57,7 @@ SceneConfig read_scene(const YAML::Node& root, SourceMap& source, const std::str
   s.fluid = read_fluid(m.required("fluid"), dim);
   if (auto f = m.find("probes")) s.probes = read_probes(*f, s);
   if (auto f = m.find("output")) s.output = read_output(*f);
-  if (auto f = m.find("bodies")) s.bodies = read_bodies(*f, dim, s.scheme.preset);
+  if (auto f = m.find("bodies")) s.bodies = read_bodies(*f, s);
   if (auto f = m.find("moorings")) s.moorings = read_moorings(*f, s);
   if (auto f = m.find("joints")) s.joints = read_joints(*f, s);
   s.coupling = coupling_preset(s.scheme.preset);

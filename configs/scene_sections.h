@@ -18,7 +18,7 @@ DomainConfig read_domain(const Field& field, int dimension);
 SchemeConfig read_scheme(const std::optional<Field>& field, int dimension);
 std::vector<ProbeConfig> read_probes(const Field& field, const SceneConfig& scene);
 OutputConfig read_output(const Field& field);
-std::vector<BodyConfig> read_bodies(const Field& field, int dimension, Preset preset);
+std::vector<BodyConfig> read_bodies(const Field& field, const SceneConfig& scene);
 // The scene read so far: its dimension (points) and the rules' context.
 std::vector<MooringConfig> read_moorings(const Field& field, const SceneConfig& scene);
 std::vector<JointConfig> read_joints(const Field& field, const SceneConfig& scene);

@@ -129,7 +129,7 @@ SceneJson entry_tree(const EntryTable<Entry>& table, const Entry& entry, const S
   for (const auto& row : table.rows) {
     if (row.applies && !row.applies(entry, scene)) continue;
     const std::string name(entry_option_name(row.key));
-    if (row.kind == OptionKind::Custom) {
+    if (row.kind == OptionKind::Custom || row.kind == OptionKind::Group) {
       custom(name, out);
     } else {
       out[name] = member_json(row.at(e), 1.0, c);
@@ -138,6 +138,14 @@ SceneJson entry_tree(const EntryTable<Entry>& table, const Entry& entry, const S
   return out;
 }
 
+template SceneJson entry_tree(const EntryTable<BodyConfig>&, const BodyConfig&, const SceneConfig&,
+                              const Ctx&, const std::function<void(std::string_view, SceneJson&)>&);
+template SceneJson entry_tree(const EntryTable<ContactConfig>&, const ContactConfig&,
+                              const SceneConfig&, const Ctx&,
+                              const std::function<void(std::string_view, SceneJson&)>&);
+template SceneJson entry_tree(const EntryTable<ShellConfig>&, const ShellConfig&,
+                              const SceneConfig&, const Ctx&,
+                              const std::function<void(std::string_view, SceneJson&)>&);
 template SceneJson entry_tree(const EntryTable<ProbeConfig>&, const ProbeConfig&,
                               const SceneConfig&, const Ctx&,
                               const std::function<void(std::string_view, SceneJson&)>&);

@@ -79,46 +79,53 @@ SceneJson dofs_tree(const DofMask& d, const Ctx& c) {
   return out;
 }
 
-SceneJson body_tree(const BodyConfig& b, const Ctx& c) {
-  SceneJson out = SceneJson::object();
-  out["name"] = b.name;
-  out["shape"] = shape_tree(b.shape, c);
-  out["position"] = vec(b.position, c);
-  if (c.dim == 2) {
-    out["angle_deg"] = num(b.angle_deg);
-    if (c.resolved) out["orientation"] = quaternion_tree(b.orientation);
-  } else {
-    out["orientation"] = quaternion_tree(b.orientation);
-  }
-  if (c.resolved || !b.mass_given) out["density"] = num(b.density);
-  if (c.resolved || b.mass_given) out["mass"] = num(b.mass);
-  if (c.resolved) out["mass_given"] = b.mass_given;
-  if (c.resolved || b.center_of_mass_given) out["center_of_mass"] = vec(b.center_of_mass, c);
-  if (c.resolved) out["center_of_mass_given"] = b.center_of_mass_given;
-  if (b.inertia) out["inertia"] = inertia_tree(*b.inertia, c);
-  out["motion"] = choice(b.motion);
-  const bool no_velocity_key =
-      b.motion == MotionKind::Prescribed && b.prescribed.type != PrescribedKind::ConstantVelocity;
-  if (c.resolved || !no_velocity_key) out["velocity"] = vec(b.velocity, c);
-  out["angular_velocity"] = angular(b.angular_velocity, c);
-  out["prescribed"] = prescribed_tree(b.prescribed, c);
-  out["dofs"] = dofs_tree(b.dofs, c);
-  SceneJson contact = SceneJson::object();
-  contact["restitution"] = num(b.contact.restitution);
-  contact["friction"] = num(b.contact.friction);
-  out["contact"] = std::move(contact);
-  SceneJson shell = SceneJson::object();
-  shell["placement"] = choice(b.shell.placement);
-  shell["layers"] = b.shell.layers;
-  out["shell"] = std::move(shell);
-  return out;
+SceneJson body_tree(const BodyConfig& b, const SceneConfig& s, const Ctx& c) {
+  const auto write = [&](std::string_view name, SceneJson& out) {
+    if (name == "name") {
+      out["name"] = b.name;
+    } else if (name == "shape") {
+      out["shape"] = shape_tree(b.shape, c);
+    } else if (name == "angle_deg") {
+      if (c.dim == 2) {
+        out["angle_deg"] = num(b.angle_deg);
+        if (c.resolved) out["orientation"] = quaternion_tree(b.orientation);
+      }
+    } else if (name == "orientation") {
+      if (c.dim == 3) out["orientation"] = quaternion_tree(b.orientation);
+    } else if (name == "density") {
+      if (c.resolved || !b.mass_given) out["density"] = num(b.density);
+    } else if (name == "mass") {
+      if (c.resolved || b.mass_given) out["mass"] = num(b.mass);
+      if (c.resolved) out["mass_given"] = b.mass_given;
+    } else if (name == "center_of_mass") {
+      if (c.resolved || b.center_of_mass_given) out["center_of_mass"] = vec(b.center_of_mass, c);
+      if (c.resolved) out["center_of_mass_given"] = b.center_of_mass_given;
+    } else if (name == "inertia") {
+      if (b.inertia) out["inertia"] = inertia_tree(*b.inertia, c);
+    } else if (name == "velocity") {
+      const bool no_velocity_key = b.motion == MotionKind::Prescribed &&
+                                   b.prescribed.type != PrescribedKind::ConstantVelocity;
+      if (c.resolved || !no_velocity_key) out["velocity"] = vec(b.velocity, c);
+    } else if (name == "angular_velocity") {
+      out["angular_velocity"] = angular(b.angular_velocity, c);
+    } else if (name == "prescribed") {
+      out["prescribed"] = prescribed_tree(b.prescribed, c);
+    } else if (name == "dofs") {
+      out["dofs"] = dofs_tree(b.dofs, c);
+    } else if (name == "contact") {
+      out["contact"] = entry_tree(contact_options(), b.contact, s, c, {});
+    } else if (name == "shell") {
+      out["shell"] = entry_tree(shell_options(), b.shell, s, c, {});
+    }
+  };
+  return entry_tree(body_options(), b, s, c, write);
 }
 
 }  // namespace
 
 SceneJson bodies_tree(const SceneConfig& s, const Ctx& c) {
   SceneJson out = SceneJson::array();
-  for (const auto& b : s.bodies) out.push_back(body_tree(b, c));
+  for (const auto& b : s.bodies) out.push_back(body_tree(b, s, c));
   return out;
 }
 

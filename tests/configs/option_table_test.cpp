@@ -202,15 +202,20 @@ std::vector<std::string> round_trip_entry_rows(const EntryTable<Entry>& table) {
     Entry probe;
     const OptionRef member = row.at(probe);
     const bool is_bool = std::holds_alternative<bool*>(member);
-    if (!is_bool && !std::holds_alternative<Real*>(member)) continue;
-    const std::string name(entry_option_name(row.key));
-    const std::string path = "/" + std::string(table.section) + "/0/" + name;
+    const bool is_int = std::holds_alternative<int*>(member);
+    if (!is_bool && !is_int && !std::holds_alternative<Real*>(member)) continue;
+    // "contact.friction" below "bodies[]."; its path /bodies/0/contact/friction.
+    const std::string name(entry_option_below(row.key));
+    const std::string path = "/" + std::string(table.section) + "/0" + pointer(name).to_string();
     const SceneJson old_value = before.at(nlohmann::ordered_json::json_pointer(path));
     bool done = false;
     for (const double candidate : {0.5, 0.25, 3.0, 2.0}) {
       std::string text;
       if (is_bool) {
         text = old_value.get<bool>() ? "false" : "true";
+      } else if (is_int) {
+        if (candidate != std::floor(candidate) || candidate == old_value.get<double>()) continue;
+        text = std::to_string(static_cast<int>(candidate));
       } else {
         if (candidate == old_value.get<double>()) continue;
         text = std::to_string(candidate);
@@ -246,6 +251,43 @@ TEST(OptionTable, EveryNumberAndSwitchOfAMooringOrJointIsReadAndWrittenUnderItsK
             (std::vector<std::string>{"k1", "k2", "d1", "rest_length", "damping", "two_sided"}));
   EXPECT_EQ(round_trip_entry_rows(joint_options()),
             (std::vector<std::string>{"stiffness", "damping", "rest_angle_deg"}));
+}
+
+TEST(OptionTable, EveryNumberAndSwitchOfABodyIsReadAndWrittenUnderItsKey) {
+  // The body's own rows are points, choices and custom keys; its numbers
+  // are those of its contact and shell maps.
+  EXPECT_EQ(round_trip_entry_rows(body_options()), std::vector<std::string>{});
+  EXPECT_EQ(round_trip_entry_rows(contact_options()),
+            (std::vector<std::string>{"contact.restitution", "contact.friction"}));
+  EXPECT_EQ(round_trip_entry_rows(shell_options()), std::vector<std::string>{"shell.layers"});
+  const SceneJson box = scene_json(load_scene_from_string(kLinked2d)).at("bodies").at(0);
+  EXPECT_EQ(box.at("contact").at("restitution"), 0.0);
+  EXPECT_EQ(box.at("contact").at("friction"), 0.5);
+  EXPECT_EQ(box.at("shell").at("layers"), 3);  // 0 = auto, resolved like the tank's
+  // The body's point and choices, read from their rows and written back.
+  const SceneJson set =
+      scene_json(load_scene_from_string(kLinked2d,
+                                        {"bodies[0].position=[2.5, 1.1]", "bodies[0].motion=fixed",
+                                         "bodies[0].shell.placement=lattice"}))
+          .at("bodies")
+          .at(0);
+  EXPECT_EQ(set.at("position"), SceneJson::array({2.5, 1.1}));
+  EXPECT_EQ(box.at("motion"), "free");
+  EXPECT_EQ(set.at("motion"), "fixed");
+  EXPECT_EQ(box.at("shell").at("placement"), "surface");
+  EXPECT_EQ(set.at("shell").at("placement"), "lattice");
+  // A body's keys in the table's order (2D: the resolved orientation after
+  // angle_deg, mass_given and center_of_mass_given after their values).
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : box.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{
+                      "name", "shape", "position", "angle_deg", "orientation", "density", "mass",
+                      "mass_given", "center_of_mass", "center_of_mass_given", "motion", "velocity",
+                      "angular_velocity", "prescribed", "dofs", "contact", "shell"}));
+  // Out of range: restitution above 1, shell layers above 20.
+  EXPECT_THROW(load_scene_from_string(kLinked2d, {"bodies[0].contact.restitution=1.5"}),
+               ConfigError);
+  EXPECT_THROW(load_scene_from_string(kLinked2d, {"bodies[0].shell.layers=21"}), ConfigError);
 }
 
 // A mooring's keys are written in the table's order; k2 and d1 only where

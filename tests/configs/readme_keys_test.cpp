@@ -79,7 +79,7 @@ std::vector<std::string> missing_keys(const std::string& readme) {
   for (const std::string_view entry_key : entry_option_keys()) {
     const std::string key(entry_key);
     const std::string section = key.substr(0, key.find('['));
-    const std::string name(entry_option_name(entry_key));
+    const std::string name(entry_option_below(entry_key));
     bool listed = false;
     for (const auto& row : section_rows(readme, section)) listed = listed || row.key == name;
     if (!listed) missing.push_back(key);
@@ -114,18 +114,23 @@ TEST(ReadmeKeys, TheTableIsWalkedWhole) {
   EXPECT_EQ(coupling, 4);
   EXPECT_EQ(collisions, 1);
   // The list sections' entry tables.
-  int probes = 0, moorings = 0, joints = 0;
+  int probes = 0, bodies = 0, moorings = 0, joints = 0;
   for (const std::string_view key : entry_option_keys()) {
     probes += key.rfind("probes[].", 0) == 0;
+    bodies += key.rfind("bodies[].", 0) == 0;
     moorings += key.rfind("moorings[].", 0) == 0;
     joints += key.rfind("joints[].", 0) == 0;
   }
   EXPECT_EQ(probes, 7);     // name, type, at, x, y, axis, direction
+  EXPECT_EQ(bodies, 18);    // name, shape, position, angle_deg, orientation, density, mass,
+                            // center_of_mass, inertia, motion, velocity, angular_velocity,
+                            // prescribed, dofs, contact.restitution, contact.friction,
+                            // shell.placement, shell.layers
   EXPECT_EQ(moorings, 11);  // name, body, anchor, fairlead, law, k1, k2, d1, rest_length,
                             // damping, two_sided
   EXPECT_EQ(joints, 9);     // name, type, body, other, pivot, axis, stiffness, damping,
                             // rest_angle_deg
-  EXPECT_EQ(entry_option_keys().size(), 27u);
+  EXPECT_EQ(entry_option_keys().size(), 45u);
 }
 
 // The check fails when a row is deleted: README without one row each of a
