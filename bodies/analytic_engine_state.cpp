@@ -2,36 +2,35 @@
 #include "bodies/analytic_engine.h"
 
 namespace floatsph {
+namespace {
+
+// The members of a body that carry over from one step to the next, in the
+// checkpoint's order: save and restore both go through this one list.
+template <class Body, class F>
+void for_each_saved_member(Body& b, F&& f) {
+  f(b.sim.position);
+  f(b.sim.orientation);
+  f(b.sim.linear_velocity);
+  f(b.sim.angular_velocity);
+  f(b.fluid_force);
+  f(b.fluid_moment);
+  f(b.linear_acceleration);
+  f(b.angular_acceleration);
+}
+
+}  // namespace
 
 void AnalyticEngine::save_state(BinaryWriter& out) const {
   out.put(time_);
   out.put<std::uint64_t>(bodies_.size());
-  for (const Body& b : bodies_) {
-    out.put(b.sim.position);
-    out.put(b.sim.orientation);
-    out.put(b.sim.linear_velocity);
-    out.put(b.sim.angular_velocity);
-    out.put(b.fluid_force);
-    out.put(b.fluid_moment);
-    out.put(b.linear_acceleration);
-    out.put(b.angular_acceleration);
-  }
+  for (const Body& b : bodies_) for_each_saved_member(b, [&](const auto& x) { out.put(x); });
 }
 
 void AnalyticEngine::restore_state(BinaryReader& in) {
   const Real time = in.get<Real>();
   if (in.get<std::uint64_t>() != bodies_.size())
     throw BinaryFormatError("the analytic engine holds another number of bodies");
-  for (Body& b : bodies_) {
-    in.get(b.sim.position);
-    in.get(b.sim.orientation);
-    in.get(b.sim.linear_velocity);
-    in.get(b.sim.angular_velocity);
-    in.get(b.fluid_force);
-    in.get(b.fluid_moment);
-    in.get(b.linear_acceleration);
-    in.get(b.angular_acceleration);
-  }
+  for (Body& b : bodies_) for_each_saved_member(b, [&](auto& x) { in.get(x); });
   time_ = time;
 }
 

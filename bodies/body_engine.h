@@ -25,6 +25,18 @@ struct BodyState {
   Vec3 angular_acceleration = Vec3::Zero();
 };
 
+// Calls f(member) for every member of a BodyState (const or not), in one
+// fixed order: a checkpoint writes and reads a state through this one list.
+template <class State, class F>
+void for_each_state_field(State& s, F&& f) {
+  f(s.position);
+  f(s.orientation);
+  f(s.linear_velocity);
+  f(s.angular_velocity);
+  f(s.linear_acceleration);
+  f(s.angular_acceleration);
+}
+
 // A mooring line evaluated at the current poses.
 struct MooringState {
   Real tension = 0;           // N, positive pulls

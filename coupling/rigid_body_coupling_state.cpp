@@ -22,14 +22,7 @@ void get_wrenches(BinaryReader& in, std::vector<Wrench>& w) {
 template <int Dim>
 void RigidBodyCoupling<Dim>::save_state(BinaryWriter& out) const {
   out.put<std::uint64_t>(start_.size());
-  for (const BodyState& s : start_) {
-    out.put(s.position);
-    out.put(s.orientation);
-    out.put(s.linear_velocity);
-    out.put(s.angular_velocity);
-    out.put(s.linear_acceleration);
-    out.put(s.angular_acceleration);
-  }
+  for (const BodyState& s : start_) for_each_state_field(s, [&](const auto& x) { out.put(x); });
   out.put(interval_start_);
   out.put(accumulated_dt_);
   out.put<std::int32_t>(steps_in_interval_);
@@ -44,14 +37,7 @@ template <int Dim>
 void RigidBodyCoupling<Dim>::restore_state(BinaryReader& in) {
   if (in.get<std::uint64_t>() != start_.size())
     throw BinaryFormatError("the scene holds another number of bodies");
-  for (BodyState& s : start_) {
-    in.get(s.position);
-    in.get(s.orientation);
-    in.get(s.linear_velocity);
-    in.get(s.angular_velocity);
-    in.get(s.linear_acceleration);
-    in.get(s.angular_acceleration);
-  }
+  for (BodyState& s : start_) for_each_state_field(s, [&](auto& x) { in.get(x); });
   in.get(interval_start_);
   in.get(accumulated_dt_);
   steps_in_interval_ = in.get<std::int32_t>();
