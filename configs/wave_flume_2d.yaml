@@ -7,7 +7,8 @@
 # 2 L, so that incident and reflected waves can be told apart there (Goda
 # & Suzuki 1976). summary.json has the target wave in its `waves` section.
 # dp = 0.0125 m: 20 particles per depth, 2.4 per wave height, 104 per
-# wavelength (see README, Waves, for what each resolution gives).
+# wavelength; dp = 0.025 m (the CI test) gives the same first harmonic within
+# 2 % in an eighth of the time (README, Wave flumes: measurements).
 name: wave_flume_2d
 dimension: 2
 gravity: [0, -9.81]

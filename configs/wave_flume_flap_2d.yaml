@@ -10,7 +10,8 @@
 # the absorption's gain, probe and delay in its `waves` section, and
 # probes.csv the absorption's own columns (measured and target elevation at
 # its probe, the correction of the stroke).
-# dp = 0.0125 m: 20 particles per depth, 2.4 per wave height.
+# dp = 0.0125 m: 20 particles per depth, 2.4 per wave height (the CI test
+# runs dp = 0.025 m; README, Wave flumes: measurements).
 name: wave_flume_flap_2d
 dimension: 2
 gravity: [0, -9.81]
