@@ -55,6 +55,13 @@ void AnalyticEngine::set_fluid_wrench(int body, const Vec3& force, const Vec3& m
   bodies_[static_cast<std::size_t>(body)].fluid_moment = moment;
 }
 
+void AnalyticEngine::set_added_inertia(int body, Real mass, const Vec3& principal_moments) {
+  body_at(body);
+  Body& b = bodies_[static_cast<std::size_t>(body)];
+  b.properties.mass = b.description.mass + mass;
+  b.properties.moments = b.frame.axes.moments + principal_moments;
+}
+
 const AnalyticEngine::Body& AnalyticEngine::body_at(int index) const {
   if (index < 0 || index >= body_count()) {
     throw std::out_of_range("no body with index " + std::to_string(index));
@@ -66,7 +73,7 @@ void AnalyticEngine::substep(Real t, Real h) {
   std::vector<Vec3> force(bodies_.size()), torque(bodies_.size());
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     const Body& b = bodies_[i];
-    force[i] = b.properties.mass * gravity_ + b.fluid_force;
+    force[i] = b.description.mass * gravity_ + b.fluid_force;  // own mass: not the added
     torque[i] = b.fluid_moment;
   }
   for (int m = 0; m < moorings_.size(); ++m) {

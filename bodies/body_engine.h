@@ -69,6 +69,11 @@ class BodyEngine {
   // Fluid force and moment about the centre of mass, world frame; held until
   // changed.
   virtual void set_fluid_wrench(int body, const Vec3& force, const Vec3& moment_about_com) = 0;
+  // Mass and principal moments (the body's own principal axes) added to a
+  // free body's inertia in the equations of motion, held until changed: the
+  // added-mass stabilisation (coupling/added_mass.h). Gravity still acts on
+  // the body's own mass. Ignored for fixed and prescribed bodies.
+  virtual void set_added_inertia(int body, Real mass, const Vec3& principal_moments) = 0;
   // Advance all bodies by dt in equal internal steps of at most max_substep.
   // Prescribed bodies follow their motion exactly, fixed bodies stay.
   virtual void advance(Real dt) = 0;

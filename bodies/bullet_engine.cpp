@@ -250,6 +250,16 @@ void BulletEngine::set_fluid_wrench(int body, const Vec3& force, const Vec3& mom
   b.fluid_moment = moment;
 }
 
+void BulletEngine::set_added_inertia(int body, Real mass, const Vec3& principal_moments) {
+  Impl::Body& b = impl_->body_at(body);
+  if (b.description.motion != MotionKind::Free) return;
+  // Gravity is applied from description.mass (apply_forces), so only the
+  // inertia grows.
+  b.rigid->setMassProps(b.description.mass + mass,
+                        to_bt(Vec3(b.frame.axes.moments + principal_moments)));
+  b.rigid->updateInertiaTensor();
+}
+
 void BulletEngine::advance(Real dt) {
   Impl& m = *impl_;
   const Substeps steps = plan_substeps(dt, m.options.max_substep);

@@ -25,6 +25,7 @@ class BulletEngine : public BodyEngine {
   void add_static_box(const Vec3& min, const Vec3& max, const ContactParams& contact) override;
   void set_gravity(const Vec3& g) override;
   void set_fluid_wrench(int body, const Vec3& force, const Vec3& moment_about_com) override;
+  void set_added_inertia(int body, Real mass, const Vec3& principal_moments) override;
   void advance(Real dt) override;
   BodyState state(int body) const override;
   MooringState mooring_state(int line) const override;

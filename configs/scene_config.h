@@ -252,6 +252,9 @@ struct CouplingConfig {
   WrenchMethod force = WrenchMethod::Pairwise;  // paper preset: pressure_integration
   int body_substeps = 1;                        // body-engine steps per coupling interval
   BodyEngineKind engine = BodyEngineKind::Bullet;
+  // Added-mass stabilisation of the body update (coupling/added_mass.h).
+  AddedMassModel added_mass = AddedMassModel::Displaced;
+  Real added_mass_coefficient = 1.0;
 };
 
 struct CollisionsConfig {

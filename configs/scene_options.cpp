@@ -234,6 +234,14 @@ std::vector<SceneOption> build_table() {
   t.push_back(value("coupling.body_substeps", FLOATSPH_MEMBER(coupling.body_substeps), kAtLeastOne,
                     "body-engine steps per interval"));
   t.push_back(value("coupling.engine", FLOATSPH_MEMBER(coupling.engine), kAny, "body engine"));
+  t.push_back(group("coupling.added_mass", ShortForm::FirstKey,
+                    "added-mass stabilisation of the body update"));
+  t.push_back(
+      value("coupling.added_mass.model", FLOATSPH_MEMBER(coupling.added_mass), kAny,
+            "displaced (the wetted share of the displaced fluid's mass and inertia) or none"));
+  t.push_back(value("coupling.added_mass.coefficient",
+                    FLOATSPH_MEMBER(coupling.added_mass_coefficient), kPositive,
+                    "multiplies the displaced estimate"));
   t.push_back(group("collisions", ShortForm::Switch, "body-body and body-tank contacts"));
   t.push_back(value("collisions.enabled", FLOATSPH_MEMBER(collisions.enabled), kAny, "on or off"));
 

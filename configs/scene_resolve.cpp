@@ -65,37 +65,61 @@ Real paddle_speed_peak(const SceneConfig& s) {
   return peak;
 }
 
+Real driven_flow_factor(const BodyConfig& body) {
+  if (body.shape.type != ShapeType::Wedge) return 1;
+  // Wagner (1932): the spray root of a wedge entering at V runs along the
+  // water at dc/dt = (pi/2) V cot(beta), and the peak pressure is about
+  // rho (dc/dt)^2 / 2 there. Deadrise below 5 degrees is a flat impact,
+  // whose pressure is acoustic whatever c0 is: the factor stops there.
+  const Real beta = std::max<Real>(body.shape.deadrise_deg, 5) * std::numbers::pi_v<Real> / 180;
+  return std::max<Real>(1, 0.5 * std::numbers::pi_v<Real> / std::tan(beta));
+}
+
+namespace {
+
+// How fast body moves when it starts or soon after (largest_start_speed).
+Real body_start_speed(const SceneConfig& scene, const BodyConfig& body) {
+  if (body.motion == MotionKind::Fixed) return 0;
+  const Real reach = body_reach(body);
+  Real v = body.velocity.norm() + body.angular_velocity.norm() * reach;
+  const auto& p = body.prescribed;
+  if (body.motion == MotionKind::Prescribed && p.type == PrescribedKind::Sinusoid) {
+    v += 2 * std::numbers::pi_v<Real> / p.period * p.amplitude.norm();
+  }
+  if (body.motion == MotionKind::Prescribed && p.type == PrescribedKind::VelocityTable) {
+    for (const auto& row : p.table)
+      v = std::max(v, row.velocity.norm() + body.angular_velocity.norm() * reach);
+  }
+  if (scene.waves.enabled && body.name == scene.waves.paddle) {
+    // A flap's top moves faster than its still-water line.
+    Vec3 lo, hi;
+    body_world_bounds(body, scene.dimension, lo, hi);
+    const Real arm = scene.waves.depth - scene.waves.hinge;
+    const Real top = hi.z() - scene.domain.tank.min.z() - scene.waves.hinge;
+    const Real lever = scene.waves.type == PaddleKind::Flap ? std::max<Real>(1, top / arm) : 1;
+    v = std::max(v, paddle_speed_peak(scene) * lever);
+  }
+  if (body.motion == MotionKind::Free) {
+    // A body above the water falls onto it.
+    const Real drop = std::max<Real>(body.position.z() - fluid_top(scene), 0);
+    v = std::max(v, std::sqrt(body.velocity.squaredNorm() + 2 * scene.gravity.norm() * drop));
+  }
+  return v;
+}
+
+}  // namespace
+
 Real largest_start_speed(const SceneConfig& scene) {
   Real speed = 0;
   for (const auto& block : scene.fluid.blocks) speed = std::max(speed, block.velocity.norm());
-  for (const auto& body : scene.bodies) {
-    if (body.motion == MotionKind::Fixed) continue;
-    const Real reach = body_reach(body);
-    Real v = body.velocity.norm() + body.angular_velocity.norm() * reach;
-    const auto& p = body.prescribed;
-    if (body.motion == MotionKind::Prescribed && p.type == PrescribedKind::Sinusoid) {
-      v += 2 * std::numbers::pi_v<Real> / p.period * p.amplitude.norm();
-    }
-    if (body.motion == MotionKind::Prescribed && p.type == PrescribedKind::VelocityTable) {
-      for (const auto& row : p.table)
-        v = std::max(v, row.velocity.norm() + body.angular_velocity.norm() * reach);
-    }
-    if (scene.waves.enabled && body.name == scene.waves.paddle) {
-      // A flap's top moves faster than its still-water line.
-      Vec3 lo, hi;
-      body_world_bounds(body, scene.dimension, lo, hi);
-      const Real arm = scene.waves.depth - scene.waves.hinge;
-      const Real top = hi.z() - scene.domain.tank.min.z() - scene.waves.hinge;
-      const Real lever = scene.waves.type == PaddleKind::Flap ? std::max<Real>(1, top / arm) : 1;
-      v = std::max(v, paddle_speed_peak(scene) * lever);
-    }
-    if (body.motion == MotionKind::Free) {
-      // A body above the water falls onto it.
-      const Real drop = std::max<Real>(body.position.z() - fluid_top(scene), 0);
-      v = std::max(v, std::sqrt(body.velocity.squaredNorm() + 2 * scene.gravity.norm() * drop));
-    }
-    speed = std::max(speed, v);
-  }
+  for (const auto& body : scene.bodies) speed = std::max(speed, body_start_speed(scene, body));
+  return speed;
+}
+
+Real largest_driven_flow_speed(const SceneConfig& scene) {
+  Real speed = largest_start_speed(scene);
+  for (const auto& body : scene.bodies)
+    speed = std::max(speed, body_start_speed(scene, body) * driven_flow_factor(body));
   return speed;
 }
 
@@ -105,7 +129,7 @@ Real derive_sound_speed(const SceneConfig& scene) {
     height = std::max(height, block.max.z() - scene.domain.tank.min.z());
   }
   const Real fall_speed = std::sqrt(2 * scene.gravity.norm() * height);
-  return 10 * std::max(fall_speed, largest_start_speed(scene));
+  return 10 * std::max(fall_speed, largest_driven_flow_speed(scene));
 }
 
 void resolve_scene(SceneConfig& scene, const SourceMap& source) {

@@ -16,6 +16,16 @@ int kernel_support_layers(const SchemeConfig& scheme);
 // onto the highest fluid block top.
 Real largest_start_speed(const SceneConfig& scene);
 
+// A body's speed times how much faster the flow it drives can be: for a
+// wedge the spray root's (pi/2) cot(deadrise) (at least 1; deadrise taken
+// as at least 5 degrees), 1 for other shapes.
+Real driven_flow_factor(const BodyConfig& body);
+
+// The fastest flow speed the scene starts with or soon drives: the largest
+// start speed, and every body's start speed times its driven_flow_factor.
+// sound_speed: auto is 10 times this (or 10 sqrt(2 g H) if larger).
+Real largest_driven_flow_speed(const SceneConfig& scene);
+
 // The wavemaker paddle's largest stroke |X| at the still-water line and its
 // largest stroke rate: X1 + |X2| and omega (X1 + 2 |X2|) for a regular wave
 // (waves/paddle_signal.h), the table's largest |x| and |dx/dt| between rows
@@ -23,7 +33,7 @@ Real largest_start_speed(const SceneConfig& scene);
 Real paddle_stroke_peak(const SceneConfig& scene);
 Real paddle_speed_peak(const SceneConfig& scene);
 
-// c0 = 10 max(sqrt(2 |g| H_max), largest_start_speed), H_max the highest
+// c0 = 10 max(sqrt(2 |g| H_max), largest_driven_flow_speed), H_max the highest
 // fluid block top above the tank floor. 0 when nothing moves or falls.
 Real derive_sound_speed(const SceneConfig& scene);
 

@@ -18,6 +18,7 @@ CouplingSettings coupling_settings_from(const SceneConfig& s) {
   cs.method = s.coupling.force;
   cs.interval_steps = s.coupling.interval_steps;
   cs.body_substeps = s.coupling.body_substeps;
+  cs.added_mass_coefficient = s.coupling.added_mass_coefficient;
   return cs;
 }
 
@@ -53,9 +54,13 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
   remove_marked_particles(ps, displaced);
   add_shell_particles<Dim>(ps, shells, descs, levels, o, -s.gravity[2]);
   MooringRows moorings = add_links_to_engine(s, index, *engine);
+  CouplingSettings cs = coupling_settings_from(s);
+  if (s.coupling.added_mass == AddedMassModel::Displaced)
+    for (const BodyDescription& d : descs)
+      cs.displaced.push_back(displaced_fluid(d, s.fluid.density));
   return std::make_unique<RigidBodyCoupling<Dim>>(
       std::move(engine), names, std::move(moorings.names), std::move(moorings.bodies),
-      std::move(shells), coupling_settings_from(s));
+      std::move(shells), cs);
 }
 
 template std::unique_ptr<BodyCoupling<2>> make_body_coupling<2>(const SceneConfig&, FluidSetup<2>&,

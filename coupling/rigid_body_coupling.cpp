@@ -33,6 +33,19 @@ RigidBodyCoupling<Dim>::RigidBodyCoupling(std::unique_ptr<BodyEngine> engine,
   last_.assign(n, Wrench{});
   last_pairwise_.assign(n, Wrench{});
   last_pressure_.assign(n, Wrench{});
+  added_.assign(n, AddedInertia{});
+  if (!settings_.displaced.empty() && static_cast<int>(settings_.displaced.size()) != n)
+    throw std::logic_error("added-mass stabilisation: one displaced-fluid entry per body");
+}
+
+template <int Dim>
+Real RigidBodyCoupling<Dim>::wetted_share(int b, const ParticleSet<Dim>& ps,
+                                          const Derivatives<Dim>& d) const {
+  const BodyShell& sh = shells_[b];
+  if (sh.ids.empty()) return 0;
+  std::size_t wet = 0;
+  for (int id : sh.ids) wet += d.boundary_force[ps.index_of_id[id]].squaredNorm() > 0;
+  return static_cast<Real>(wet) / static_cast<Real>(sh.ids.size());
 }
 
 template <int Dim>
@@ -158,9 +171,22 @@ void RigidBodyCoupling<Dim>::after_fluid_step(Real t, Real dt, const ParticleSet
   }
   accumulated_dt_ += dt;
   if (++steps_in_interval_ >= settings_.interval_steps) {
-    for (int b = 0; b < body_count(); ++b)
-      engine_->set_fluid_wrench(b, accumulated_[b].force / accumulated_dt_,
-                                accumulated_[b].moment / accumulated_dt_);
+    for (int b = 0; b < body_count(); ++b) {
+      Vec3 force = accumulated_[b].force / accumulated_dt_;
+      Vec3 moment = accumulated_[b].moment / accumulated_dt_;
+      if (!settings_.displaced.empty()) {
+        // (m + M) a_new = F + M a_old (coupling/added_mass.h), a_old the
+        // acceleration of the interval just ended.
+        added_[b] = floatsph::added_inertia(settings_.displaced[b], wetted_share(b, ps, d),
+                                            settings_.added_mass_coefficient);
+        const BodyState& s = start_[b];
+        const Mat3 R = s.orientation.toRotationMatrix();
+        force += added_[b].mass * s.linear_acceleration;
+        moment += R * added_[b].inertia * R.transpose() * s.angular_acceleration;
+        engine_->set_added_inertia(b, added_[b].mass, added_[b].principal_moments);
+      }
+      engine_->set_fluid_wrench(b, force, moment);
+    }
     const int n = settings_.body_substeps;
     for (int k = 0; k < n; ++k) engine_->advance(accumulated_dt_ / n);
     for (int b = 0; b < body_count(); ++b) {

@@ -25,8 +25,11 @@
 // at that placement too.
 //
 // Momentum: the engine receives the wrench's time integral over the
-// interval. With pairwise forces the body thus gains exactly the impulse
-// the fluid loses (to round-off), whatever the interval.
+// interval. With pairwise forces and no added-mass stabilisation the body
+// thus gains exactly the impulse the fluid loses (to round-off), whatever the
+// interval. The stabilisation (coupling/added_mass.h) adds M a_old to the
+// force and M to the inertia: per interval the body gains M (a_old - a_new) dt
+// more than the fluid gave, a sum that telescopes to M dt (a_first - a_last).
 #pragma once
 
 #include <memory>
@@ -35,6 +38,7 @@
 
 #include "bodies/body_engine.h"
 #include "configs/config_enums.h"
+#include "coupling/added_mass.h"
 #include "coupling/body_coupling.h"
 #include "coupling/body_shell.h"
 #include "sph/surface_samples.h"
@@ -64,6 +68,10 @@ struct CouplingSettings {
   // Reduce the wrench by both methods every step (last_wrench(b, method)),
   // not only by `method`: for cross-checks.
   bool reduce_both = false;
+  // Added-mass stabilisation (coupling/added_mass.h): one entry per body, or
+  // none for no stabilisation.
+  std::vector<DisplacedFluid> displaced;
+  Real added_mass_coefficient = 1.0;
 };
 
 template <int Dim>
@@ -96,6 +104,11 @@ class RigidBodyCoupling final : public BodyCoupling<Dim> {
   const BodyEngine& engine() const { return *engine_; }
   BodyEngine& engine() { return *engine_; }
   const BodyShell& shell(int b) const { return shells_[b]; }
+  // The added mass and inertia body b was given for the last interval
+  // (zero without stabilisation).
+  const AddedInertia& added_inertia(int b) const { return added_[b]; }
+  // The share of body b's shell particles with a fluid force on them.
+  Real wetted_share(int b, const ParticleSet<Dim>& ps, const Derivatives<Dim>& d) const;
   const CouplingSettings& settings() const { return settings_; }
   // Placement of body b at time t (extrapolated within the current interval).
   RigidPose pose_at(int b, Real t) const;
@@ -119,6 +132,7 @@ class RigidBodyCoupling final : public BodyCoupling<Dim> {
   std::vector<BodyState> start_;  // state at the start of the interval
   Real interval_start_ = 0.0;
   std::vector<Wrench> accumulated_, last_, last_pairwise_, last_pressure_;
+  std::vector<AddedInertia> added_;
   Real accumulated_dt_ = 0.0;
   int steps_in_interval_ = 0;
   double seconds_ = 0.0;

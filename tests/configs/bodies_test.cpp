@@ -93,8 +93,11 @@ TEST(Bodies, WedgeCentroidAndMass) {
   EXPECT_NEAR(b.center_of_mass.z(), 2.0 / 3.0 * h, 1e-12);
   EXPECT_NEAR(b.density, 241 / (0.25 * h), 1e-9);
   EXPECT_TRUE(b.dofs.z && !b.dofs.x && !b.dofs.ry);
-  // c0 = 10 * max(sqrt(2 g 1), the entry speed after falling 0.5 m onto the water)
-  EXPECT_NEAR(s.fluid.sound_speed, 10 * std::sqrt(6.15 * 6.15 + 2 * 9.81 * 0.5), 1e-12);
+  // c0 = 10 * max(sqrt(2 g 1), the spray root's speed (pi/2) V cot(30 deg) at
+  // the entry speed V after falling 0.5 m onto the water)
+  EXPECT_NEAR(s.fluid.sound_speed,
+              10 * std::sqrt(6.15 * 6.15 + 2 * 9.81 * 0.5) * 0.5 * kPi / std::tan(kPi / 6),
+              1e-9);
 }
 
 TEST(Bodies, PrescribedMotions) {

@@ -1,5 +1,6 @@
 // Loading valid scenes: the issue's example, defaults, 3D, files.
 #include <cmath>
+#include <numbers>
 
 #include "configs/scene_loader.h"
 #include "scene_test_support.h"
@@ -41,6 +42,30 @@ TEST(LoadScene, AutoSoundSpeedFromColumnHeight) {
   const SceneConfig s = load_scene_from_string(kDamBreak2d);
   EXPECT_TRUE(s.fluid.sound_speed_auto);
   EXPECT_NEAR(s.fluid.sound_speed, 10 * std::sqrt(2 * 9.81 * 2.0), 1e-12);
+}
+
+// Wagner's spray root runs at (pi/2) V cot(beta): auto takes ten times it
+// for a wedge (here the study's free-falling 30 deg wedge, V0 = 6.15 m/s,
+// placed with its centre of mass under the surface so no fall adds to V0).
+TEST(LoadScene, AutoSoundSpeedTakesAWedgesSprayRoot) {
+  const std::string wedge = std::string(kMinimal2d) + R"(bodies:
+  - {name: w, shape: {type: wedge, breadth: 0.5, deadrise_deg: 30}, position: [2, 0.9],
+     velocity: [0, -6.15], density: 500}
+)";
+  const SceneConfig s = load_scene_from_string(wedge);
+  const Real spray_root = 0.5 * std::numbers::pi * 6.15 / std::tan(std::numbers::pi / 6);
+  EXPECT_NEAR(s.fluid.sound_speed, 10 * spray_root, 1e-9);  // 167.3 m/s, not 61.5
+  // A 60 deg wedge drives the flow at 0.907 V: the body speed rules.
+  const SceneConfig steep =
+      load_scene_from_string(wedge, {"bodies[0].shape.deadrise_deg=60"});
+  EXPECT_NEAR(steep.fluid.sound_speed, 10 * 6.15, 1e-9);
+  // Flat (2 deg) is capped at 5 deg: (pi/2) cot(5 deg) = 17.95.
+  const SceneConfig flat = load_scene_from_string(wedge, {"bodies[0].shape.deadrise_deg=2"});
+  EXPECT_NEAR(flat.fluid.sound_speed, 10 * 6.15 * 0.5 * std::numbers::pi / std::tan(5 * std::numbers::pi / 180), 1e-9);
+  // A circle at the same speed: no factor.
+  const SceneConfig circle = load_scene_from_string(
+      wedge, {"bodies[0].shape={type: circle, radius: 0.1}"});
+  EXPECT_NEAR(circle.fluid.sound_speed, 10 * 6.15, 1e-9);
 }
 
 TEST(LoadScene, ExplicitSoundSpeed) {

@@ -1,0 +1,52 @@
+// Added-mass stabilisation of the partitioned body update.
+//
+// A light body in water is updated from the fluid force of the last
+// interval, F = F_0 - m_a a_old (the fluid's response to the body's own
+// acceleration), so m a_new = F_0 - m_a a_old: the error in a is multiplied by
+// -m_a/m every interval and grows once the added mass m_a exceeds the body's
+// mass. The added-mass partitioned scheme (Banks, Henshaw & Schwendeman 2014,
+// J. Comput. Phys. 269:108) adds an estimate M of m_a on both sides,
+//   (m + M) a_new = F + M a_old,
+// which leaves the converged motion unchanged (F + M a = F_0 + (M - m_a) a)
+// and multiplies the error by (M - m_a)/(m + M): stable for any M above
+// (m_a - m)/2, exact in one interval for M = m_a. The same holds for the
+// rotation with the inertia tensors.
+//
+// The estimate here: the mass and inertia of the fluid that would fill the
+// body, times the share of its shell particles that have fluid within reach
+// (0 in air, 1 submerged), times a coefficient. For a circle this is the
+// potential-flow heave and sway added mass; for other shapes it is of the
+// right size, which is all the scheme needs (an overestimate only slows the
+// body's response to a sudden force change over a few intervals).
+#pragma once
+
+#include <vector>
+
+#include "bodies/body_description.h"
+#include "sph/real.h"
+
+namespace floatsph {
+
+// What one body needs for the estimate, fixed at set-up.
+struct DisplacedFluid {
+  bool free = false;                      // only free bodies are updated from the fluid
+  Real mass = 0;                          // fluid density * body measure, kg (kg/m in 2D)
+  Vec3 principal_moments = Vec3::Zero();  // that fluid's principal moments (body's axes)
+  Mat3 inertia = Mat3::Zero();            // about the centre of mass, shape axes
+};
+
+// The fluid filling the body, with the body's own (scaled) inertia: a
+// uniform body's mass distribution at the fluid's density.
+DisplacedFluid displaced_fluid(const BodyDescription& body, Real fluid_density);
+
+struct AddedInertia {
+  Real mass = 0;
+  Vec3 principal_moments = Vec3::Zero();
+  Mat3 inertia = Mat3::Zero();  // shape axes
+};
+
+// coefficient * wetted_share * the displaced fluid (zero for a body that is
+// not free).
+AddedInertia added_inertia(const DisplacedFluid& fluid, Real wetted_share, Real coefficient);
+
+}  // namespace floatsph
