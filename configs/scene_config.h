@@ -316,6 +316,8 @@ struct SceneConfig {
   // Where it came from (not YAML keys): the file as given and the --set list.
   std::string source_file;
   std::vector<std::string> overrides;
+  // Outside the range found stable or accurate (configs/scene_warnings.h).
+  std::vector<std::string> warnings;
 };
 
 // h = h_over_dp * dp.

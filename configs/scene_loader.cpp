@@ -11,6 +11,7 @@
 #include "configs/scene_resolve.h"
 #include "configs/scene_sections.h"
 #include "configs/scene_validator.h"
+#include "configs/scene_warnings.h"
 #include "configs/scheme_presets.h"
 
 namespace floatsph {
@@ -77,6 +78,7 @@ SceneConfig read_scene(const YAML::Node& root, SourceMap& source, const std::str
 
   resolve_scene(s, source);
   validate_scene(s, source);
+  s.warnings = scene_warnings(s, source);
   return s;
 }
 

@@ -121,6 +121,7 @@ nlohmann::ordered_json Simulation<Dim>::summary(const RunResult& r,
   nlohmann::ordered_json s;
   s["status"] = status;
   s["message"] = r.message;
+  s["warnings"] = scene_.warnings;
   s["dimension"] = Dim;
   const OutflowCounts& out = solver_->outflow();
   nlohmann::ordered_json through;
@@ -440,6 +441,8 @@ int run_scene(const RunOptions& options_in) {
         options.out_dir.c_str());
     return 2;
   }
+  for (const std::string& w : scene.warnings)
+    std::fprintf(stderr, "floatsph: warning: %s\n", w.c_str());
   try {
     install_stop_handlers();
     return scene.dimension == 2 ? run_dim<2>(scene, options, checkpoint)
@@ -459,6 +462,8 @@ int run_scene(const RunOptions& options_in) {
 int check_scene(const RunOptions& options) {
   try {
     SceneConfig scene = load_scene(options.scene_file.string(), options.overrides);
+    for (const std::string& w : scene.warnings)
+      std::fprintf(stderr, "floatsph: warning: %s\n", w.c_str());
     return scene.dimension == 2 ? check_dim<2>(scene, options) : check_dim<3>(scene, options);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "floatsph: %s\n", e.what());

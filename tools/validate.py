@@ -45,7 +45,7 @@ def run_and_analyse(binary, case, level, out_root, threads, extra_sets=(), dp=No
         return res
     parts = summary.get("particles", {})
     res.update(status=summary.get("status"), message=summary.get("message", ""),
-               wall=summary.get("wall_seconds", secs), particles=sum(parts.values()) if parts else None,
+               wall=summary.get("wall_seconds", secs), particles=sum(parts.get(k, 0) for k in ("fluid", "wall", "body")) if parts else None,
                particles_by_kind=parts, steps=summary.get("steps"), sim_time=summary.get("sim_time"))
     try:
         res["rows"] = cases.analyse(case, out_dir, summary, dp)

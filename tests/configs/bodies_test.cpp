@@ -96,8 +96,7 @@ TEST(Bodies, WedgeCentroidAndMass) {
   // c0 = 10 * max(sqrt(2 g 1), the spray root's speed (pi/2) V cot(30 deg) at
   // the entry speed V after falling 0.5 m onto the water)
   EXPECT_NEAR(s.fluid.sound_speed,
-              10 * std::sqrt(6.15 * 6.15 + 2 * 9.81 * 0.5) * 0.5 * kPi / std::tan(kPi / 6),
-              1e-9);
+              10 * std::sqrt(6.15 * 6.15 + 2 * 9.81 * 0.5) * 0.5 * kPi / std::tan(kPi / 6), 1e-9);
 }
 
 TEST(Bodies, PrescribedMotions) {

@@ -321,21 +321,20 @@ TEST(Errors, ResolutionAgainstTheTank) {
   EXPECT_CONTAINS(load_error(edited(kMinimal2d, "dp: 0.02", "dp: 1e-6")).what(),
                   "scene.yaml:5: fluid.dp: the scene would hold about 1e+12 particles (blocks "
                   "and tank walls) at dp = 1e-06 m, more than 1e+09");
-  EXPECT_CONTAINS(
-      load_error(edited(kMinimal2d, "tank: {min: [0, 0], max: [4, 3]}",
-                        "tank: {min: [-1e308, 0], max: [1e308, 3]}"))
-          .what(),
-      "scene.yaml:9: domain.tank: the tank's extent is not a finite number");
+  EXPECT_CONTAINS(load_error(edited(kMinimal2d, "tank: {min: [0, 0], max: [4, 3]}",
+                                    "tank: {min: [-1e308, 0], max: [1e308, 3]}"))
+                      .what(),
+                  "scene.yaml:9: domain.tank: the tank's extent is not a finite number");
   // A first time step below dt_min names the key that made it small.
   EXPECT_CONTAINS(
       load_error(edited(kMinimal2d, "dp: 0.02", "dp: 0.02\n  sound_speed: 1e20")).what(),
       "scene.yaml:6: fluid.sound_speed: the estimated time step 6e-23 s");
-  EXPECT_CONTAINS(load_error(edited(kMinimal2d, "time: {end: 1}", "time: {end: 1, dt_min: 1}"))
-                      .what(),
-                  "scene.yaml:3: time.dt_min: the estimated time step ");
-  EXPECT_CONTAINS(load_error(edited(kMinimal2d, "dimension: 2", "dimension: 2\ngravity: [0, -1e30]"))
-                      .what(),
-                  "scene.yaml:6: fluid.dp: the estimated time step ");
+  EXPECT_CONTAINS(
+      load_error(edited(kMinimal2d, "time: {end: 1}", "time: {end: 1, dt_min: 1}")).what(),
+      "scene.yaml:3: time.dt_min: the estimated time step ");
+  EXPECT_CONTAINS(
+      load_error(edited(kMinimal2d, "dimension: 2", "dimension: 2\ngravity: [0, -1e30]")).what(),
+      "scene.yaml:6: fluid.dp: the estimated time step ");
 }
 
 TEST(Errors, SoundSpeedAutoWithNothingMoving) {

@@ -56,15 +56,15 @@ TEST(LoadScene, AutoSoundSpeedTakesAWedgesSprayRoot) {
   const Real spray_root = 0.5 * std::numbers::pi * 6.15 / std::tan(std::numbers::pi / 6);
   EXPECT_NEAR(s.fluid.sound_speed, 10 * spray_root, 1e-9);  // 167.3 m/s, not 61.5
   // A 60 deg wedge drives the flow at 0.907 V: the body speed rules.
-  const SceneConfig steep =
-      load_scene_from_string(wedge, {"bodies[0].shape.deadrise_deg=60"});
+  const SceneConfig steep = load_scene_from_string(wedge, {"bodies[0].shape.deadrise_deg=60"});
   EXPECT_NEAR(steep.fluid.sound_speed, 10 * 6.15, 1e-9);
   // Flat (2 deg) is capped at 5 deg: (pi/2) cot(5 deg) = 17.95.
   const SceneConfig flat = load_scene_from_string(wedge, {"bodies[0].shape.deadrise_deg=2"});
-  EXPECT_NEAR(flat.fluid.sound_speed, 10 * 6.15 * 0.5 * std::numbers::pi / std::tan(5 * std::numbers::pi / 180), 1e-9);
+  EXPECT_NEAR(flat.fluid.sound_speed,
+              10 * 6.15 * 0.5 * std::numbers::pi / std::tan(5 * std::numbers::pi / 180), 1e-9);
   // A circle at the same speed: no factor.
-  const SceneConfig circle = load_scene_from_string(
-      wedge, {"bodies[0].shape={type: circle, radius: 0.1}"});
+  const SceneConfig circle =
+      load_scene_from_string(wedge, {"bodies[0].shape={type: circle, radius: 0.1}"});
   EXPECT_NEAR(circle.fluid.sound_speed, 10 * 6.15, 1e-9);
 }
 

@@ -3,8 +3,8 @@
 
 #include "configs/scene_loader.h"
 #include "configs/scene_writer.h"
-#include "tests/json_reader.h"
 #include "scene_test_support.h"
+#include "tests/json_reader.h"
 
 namespace floatsph::test {
 namespace {

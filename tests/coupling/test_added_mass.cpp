@@ -60,8 +60,8 @@ StartUp start_up(double rho_b, int interval, const char* force, const char* mode
   const RunResult r = test::run_simulation(
       kLightCylinder, tmp.path() / "out",
       {"bodies[0].density=" + std::to_string(rho_b),
-       "coupling.interval_steps=" + std::to_string(interval), std::string("coupling.force=") + force,
-       std::string("coupling.added_mass=") + model});
+       "coupling.interval_steps=" + std::to_string(interval),
+       std::string("coupling.force=") + force, std::string("coupling.added_mass=") + model});
   StartUp s;
   s.exit_code = r.exit_code;
   if (r.exit_code != 0) return s;

@@ -302,25 +302,27 @@ TEST(PaperCases, WedgeForced30CoarseModernFollowsLogvinovich) {
   fs::remove_all(out);
 }
 
-// The study's scheme on the forced exit (configs/paper/cylinder_exit_forced.yaml)
-// goes unstable under the rising cylinder (negative pressures, then the
-// artificial pressure and SPS blow up; see the README). With particle
-// shifting the same scheme survives the exit: run to 0.8 s, past the top
-// breaking the surface at 0.75 s. dp 40 mm, the coarse level. The surface
-// over the cylinder is rough at this dp (bumps of 1-2 dp), so symmetry is
+// The study's scheme on the forced exit (configs/paper/cylinder_exit_forced.yaml).
+// With Monaghan's artificial pressure (which the study's scheme lists) it goes
+// unstable under the rising cylinder: the wake's noisy negative pressure makes
+// the term shoot fluid particles out (README, scheme.tensile_correction). The
+// `paper` preset therefore leaves it off, and the scheme runs to 0.8 s, past
+// the top breaking the surface at 0.75 s. dp 40 mm, the coarse level. The
+// surface over the cylinder is rough at this dp (bumps of 1-2 dp), so symmetry is
 // checked only until the top is 0.3 D below still water (t = 0.6 s), to half a dp.
-TEST(PaperCases, CylinderExitCoarsePaperNeedsShifting) {
+TEST(PaperCases, CylinderExitCoarsePaperRunsWithoutTheArtificialPressure) {
   const double dp = 0.04, D = 0.5, t_check = 0.6, end = 0.8;
   const std::string stop = "time.end=" + std::to_string(end);
-  const fs::path bare = run_case("cylinder_exit_forced", dp, {stop}, 1, "paper_bare");
+  const fs::path bare =
+      run_case("cylinder_exit_forced", dp, {stop, "scheme.tensile_correction=true"}, 1, "paper_ap");
   const Table bare_bodies = read_csv(bare / "bodies.csv");
   ASSERT_GT(bare_bodies.rows.size(), 2u);
   const double bare_end = bare_bodies.numbers("t").back();
-  EXPECT_LT(bare_end, t_check) << "the bare paper scheme now survives the exit: update the README";
+  EXPECT_LT(bare_end, t_check)
+      << "the artificial pressure now survives the exit: update the README";
   fs::remove_all(bare);
 
-  const fs::path out =
-      run_case("cylinder_exit_forced", dp, {stop, "scheme.shifting=true"}, 0, "paper_shift");
+  const fs::path out = run_case("cylinder_exit_forced", dp, {stop}, 0, "paper_plain");
   const Table probes = read_csv(out / "probes.csv");
   const auto t = probes.numbers("t");
   ASSERT_GT(t.size(), 10u);
@@ -336,8 +338,8 @@ TEST(PaperCases, CylinderExitCoarsePaperNeedsShifting) {
       if (t[i] <= t_check) worst = std::max(worst, std::abs(left[i] - right[i]));
   }
   std::printf(
-      "[ measured ] paper exit, dp %g: bare scheme stops at t = %.3f s; with shifting "
-      "runs to %.3f s, left-right asymmetry until t = %.2f s: %.3f dp (%.2e D)\n",
+      "[ measured ] paper exit, dp %g: with the artificial pressure it stops at t = %.3f s; "
+      "without it runs to %.3f s, left-right asymmetry until t = %.2f s: %.3f dp (%.2e D)\n",
       dp, bare_end, t.back(), t_check, worst / dp, worst / D);
   EXPECT_GE(pairs, 6);
   EXPECT_LT(worst, 0.5 * dp);
