@@ -170,18 +170,20 @@ def analyse_wedge_forced(case, out_dir, summary, dp):
     cs_m = float(np.mean(cs[sel]))  # with Wagner's c, as the theory defines it
     cs_measured_c = fn_m / c_over_h if roots else float("nan")
     err_W = cs_m / cs_W - 1
-    strict = beta_deg in (30, 45)
     between = fn_vK <= fn_m <= fn_W
     rows.append(row("Cs = F/(rho V^2 c), c = Wagner's (pi/2) h cot(beta), mean over h in [%.3g, %.3g] m" % (lo, hi),
                     "Wagner %.4g (von Karman: pi cot(beta) = %.4g with its own c, 2 cot(beta) = %.4g with Wagner c)" % (cs_W, cs_vK, 2 * cot), cs_m, err_W,
-                    "between vK and Wagner; |err vs Wagner| <= 15%" + ("" if strict else " (not a target at 60 deg)"),
-                    (between and abs(err_W) <= 0.15) if strict else None,
-                    "'between' is tested on F/(rho V^2 h) = %.4g (vK pi cot^2 = %.4g, Wagner (pi^3/4) cot^2 = %.4g), "
-                    "which needs no c; std/mean over the window %.2f" % (fn_m, fn_vK, fn_W, spread)))
+                    "none (reported: Wagner's flat-plate c overstates the wetted width; the target is the "
+                    "MLM row)", None,
+                    "F/(rho V^2 h) = %.4g is %s von Karman's pi cot^2 = %.4g and Wagner's (pi^3/4) cot^2 = %.4g; "
+                    "std/mean over the window %.2f" % (fn_m, "between" if between else "NOT between", fn_vK, fn_W, spread)))
     fn_mlm = slamming_theory.mlm(beta)
+    # Issue 11's targets, restated from the study-cases evidence: the force
+    # against the modified Logvinovich model, 5 % at 30 deg, 10 % at 45 and 60.
+    mlm_tol = 5 if beta_deg <= 30 else 10
     rows.append(row("F/(rho V^2 h) against the modified Logvinovich model, same window",
                     "MLM (Korobkin 2004) %.4g; Wagner %.4g; von Karman %.4g" % (fn_mlm, fn_W, fn_vK),
-                    fn_m, fn_m / fn_mlm - 1, "none (reported)", None,
+                    fn_m, fn_m / fn_mlm - 1, "|err| <= %d%%" % mlm_tol, bool(abs(fn_m / fn_mlm - 1) <= mlm_tol / 100),
                     "MLM keeps Wagner's c but takes the full Bernoulli pressure on the real face, "
                     "integrated to where it falls to zero; gravity-free, like Wagner"))
     rows.append(row("spray-root half-width c/h (peak of the face pressure), same window",
@@ -534,8 +536,9 @@ def analyse_buoyant(case, out_dir, summary, dp):
             fits[tend] = 2 * c[0]
     a = fits.get(0.1, float("nan"))
     err = a / a_ref - 1
-    rows.append(row("initial acceleration (quadratic fit of z(t), 0-0.1 s)", a_ref, a, err, "|err| <= 10%",
-                    bool(abs(err) <= 0.10), "fit over 0-0.05 s: %s m/s^2" % _fmt(fits.get(0.05))))
+    rows.append(row("initial acceleration (quadratic fit of z(t), 0-0.1 s)", a_ref, a, err,
+                    "none (reported: the deep-water value; the target is the tank's potential flow)", None,
+                    "fit over 0-0.05 s: %s m/s^2" % _fmt(fits.get(0.05))))
     # The same start-up in the scene's own tank: the bottom close below the
     # cylinder adds added mass (potential flow, boundary elements).
     tank = scene["domain"]["tank"]
@@ -545,7 +548,7 @@ def analyse_buoyant(case, out_dir, summary, dp):
     a_tank = potential_flow.initial_acceleration(G, RHO, rho_b, ca["free"])
     a_lid = potential_flow.initial_acceleration(G, RHO, rho_b, ca["lid"])
     rows.append(row("initial acceleration against potential flow in this tank (surface phi = 0)",
-                    a_tank, a, a / a_tank - 1, "none (reported)", None,
+                    a_tank, a, a / a_tank - 1, "|err| <= 3%", bool(abs(a / a_tank - 1) <= 0.03),
                     "added mass %.4f rho pi R^2 (%.4f with a rigid lid: a = %.3f m/s^2); the deep-water "
                     "reference is %.1f %% above the tank's" % (ca["free"], ca["lid"], a_lid,
                                                              100 * (a_ref / a_tank - 1))))
