@@ -89,6 +89,10 @@ Simulation<Dim>::Simulation(const SceneConfig& scene, const RunOptions& options)
   scene_json_ = scene_to_json(scene_);
   schedule_.next_probe = scene_.time.probe_interval;
   schedule_.next_output = scene_.time.output_interval;
+  const TankConfig& tank = scene_.domain.tank;
+  diagnostics_ = std::make_unique<RunDiagnostics<Dim>>(
+      scene_.fluid.density, scene_.fluid.dp, from_world3<Dim>(scene_.gravity),
+      from_world3<Dim>(tank.min), from_world3<Dim>(tank.max), tank.open_top);
 }
 
 template <int Dim>
@@ -104,6 +108,8 @@ std::size_t Simulation<Dim>::memory_estimate() const {
 template <int Dim>
 void Simulation<Dim>::record(Real t) {
   solver_->rebuild_grid();
+  diagnostics_->observe(t, solver_->particles());
+  diagnostics_->observe_bodies(t, solver_->particles(), solver_->grid());
   std::vector<double> row{t};
   for (const auto& p : probes_) row.push_back(p->measure(solver_->particles(), solver_->grid()));
   if (flume_)
@@ -150,6 +156,7 @@ nlohmann::ordered_json Simulation<Dim>::summary(const RunResult& r,
     s["moorings"] = lines;
   }
   if (flume_) s["waves"] = flume_->summary();
+  s["diagnostics"] = diagnostics_->to_json();
   // The resolved scene, as configs/ writes it.
   s["scene"] = nlohmann::ordered_json::parse(scene_json_);
   return s;
@@ -244,6 +251,7 @@ RunResult Simulation<Dim>::run() {
     }
     if (fault.empty() && (solver_->steps() % 10 == 0 || last || t >= next_output)) {
       if (auto f = solver_->check_health()) fault = f->message;
+      diagnostics_->observe(t, solver_->particles());
     }
     if (tc.max_steps > 0 && solver_->steps() >= tc.max_steps && fault.empty()) {
       r.message = "stopped at time.max_steps";
@@ -295,6 +303,7 @@ RunResult Simulation<Dim>::run() {
   if (!fault.empty()) {
     r.exit_code = 1;
     r.message = fault;
+    diagnostics_->observe(solver_->time(), solver_->particles());
     // Keep what was written, and the state at the failure for diagnosis.
     output_->snapshot<Dim>(solver_->time(), solver_->particles());
   }

@@ -7,6 +7,7 @@
 
 #include "configs/scene_config.h"
 #include "coupling/body_coupling.h"
+#include "coupling/run_diagnostics.h"
 #include "coupling/run_options.h"
 #include "coupling/run_output.h"
 #include "coupling/scene_builder.h"
@@ -69,6 +70,7 @@ class Simulation {
   std::unique_ptr<BodyCoupling<Dim>> bodies_;
   std::unique_ptr<WaveFlume<Dim>> flume_;  // waves and damping zones; null without
   std::unique_ptr<RunOutput> output_;
+  std::unique_ptr<RunDiagnostics<Dim>> diagnostics_;  // summary.json's `diagnostics`
   int threads_ = 1;
   Schedule schedule_;
   std::string scene_json_;

@@ -53,4 +53,12 @@ if(FLOATSPH_PYTHON3)
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/fuzz.py yaml --quick
                    --floatsph $<TARGET_FILE:floatsph>)
   set_tests_properties(Fuzz.ScenesQuick Fuzz.BrokenYamlQuick PROPERTIES TIMEOUT 600)
+  # tools/stress.py: the stress suite's figures and verdicts on hand-made
+  # outputs, and its quick rows run: every one must pass (issue #11).
+  add_test(NAME Stress.Metrics
+           COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_stress.py)
+  add_test(NAME Stress.Quick
+           COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/stress.py --quick
+                   --floatsph $<TARGET_FILE:floatsph>)
+  set_tests_properties(Stress.Quick PROPERTIES TIMEOUT 600)
 endif()

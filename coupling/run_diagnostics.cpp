@@ -1,0 +1,157 @@
+#include "coupling/run_diagnostics.h"
+
+#include <cmath>
+#include <limits>
+
+namespace floatsph {
+
+namespace {
+
+constexpr Real kInf = std::numeric_limits<Real>::infinity();
+
+template <int Dim>
+nlohmann::ordered_json point_json(const Vec<Dim>& p) {
+  const Vec3 w = to_world3<Dim>(p);
+  return nlohmann::ordered_json::array({w[0], w[1], w[2]});
+}
+
+// The nearest shell particle of a body other than `skip_body` (-1: any
+// body) to point p within the grid radius, or -1.
+template <int Dim>
+int nearest_shell(const Vec<Dim>& p, int skip_body, const ParticleSet<Dim>& ps,
+                  const NeighborGrid<Dim>& grid) {
+  int best = -1;
+  Real best_r2 = kInf;
+  grid.for_each_near_point(p, ps.position, [&](int j, const Vec<Dim>&, Real r2) {
+    if (ps.kind[j] != ParticleKind::Body || ps.body[j] == skip_body) return;
+    if (ps.boundary_normal[j].squaredNorm() == 0.0) return;  // no normal to side with
+    if (r2 < best_r2) best_r2 = r2, best = j;
+  });
+  return best;
+}
+
+}  // namespace
+
+template <int Dim>
+RunDiagnostics<Dim>::RunDiagnostics(Real rho0, Real dp, const Vec<Dim>& gravity,
+                                    const Vec<Dim>& tank_lo, const Vec<Dim>& tank_hi,
+                                    bool open_top)
+    : rho0_(rho0), dp_(dp), g_(gravity), lo_(tank_lo), hi_(tank_hi), open_top_(open_top) {
+  wall_gap_.value = kInf;
+  body_gap_.value = kInf;
+}
+
+template <int Dim>
+void RunDiagnostics<Dim>::observe(Real t, const ParticleSet<Dim>& ps) {
+  Real mass = 0, energy = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != ParticleKind::Fluid) continue;
+    const Vec<Dim>& x = ps.position[i];
+    const Vec<Dim>& v = ps.velocity[i];
+    const Real rho = ps.density[i];
+    if (!x.allFinite() || !v.allFinite() || !std::isfinite(rho)) continue;
+    mass += ps.mass[i];
+    // Kinetic plus potential energy, the potential from the tank floor.
+    energy += ps.mass[i] * (0.5 * v.squaredNorm() - g_.dot(x - lo_));
+    const Real dev = std::abs(rho / rho0_ - 1.0);
+    if (!density_.seen || dev > density_.value)
+      density_ = Extreme{dev, t, x, ps.id[i], true};
+  }
+  if (!started_) {
+    started_ = true;
+    t0_ = t;
+    mass0_ = mass;
+    energy0_ = energy_min_ = energy_max_ = energy;
+  }
+  t_last_ = t;
+  mass_ = mass;
+  energy_ = energy;
+  energy_min_ = std::min(energy_min_, energy);
+  energy_max_ = std::max(energy_max_, energy);
+}
+
+template <int Dim>
+int RunDiagnostics<Dim>::fluid_inside_bodies(const ParticleSet<Dim>& ps,
+                                             const NeighborGrid<Dim>& grid) {
+  int inside = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != ParticleKind::Fluid || !ps.position[i].allFinite()) continue;
+    const int s = nearest_shell(ps.position[i], -1, ps, grid);
+    if (s >= 0 && (ps.position[i] - ps.position[s]).dot(ps.boundary_normal[s]) < 0.0) ++inside;
+  }
+  return inside;
+}
+
+template <int Dim>
+Real RunDiagnostics<Dim>::body_body_gap(const ParticleSet<Dim>& ps,
+                                        const NeighborGrid<Dim>& grid) {
+  Real gap = kInf;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != ParticleKind::Body || !ps.position[i].allFinite()) continue;
+    const int s = nearest_shell(ps.position[i], ps.body[i], ps, grid);
+    if (s >= 0)
+      gap = std::min(gap, (ps.position[i] - ps.position[s]).dot(ps.boundary_normal[s]));
+  }
+  return gap;
+}
+
+template <int Dim>
+Real RunDiagnostics<Dim>::body_wall_gap(const ParticleSet<Dim>& ps) const {
+  constexpr int up = Dim - 1;
+  Real gap = kInf;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != ParticleKind::Body || !ps.position[i].allFinite()) continue;
+    const Vec<Dim>& x = ps.position[i];
+    for (int d = 0; d < Dim; ++d) {
+      gap = std::min(gap, x[d] - lo_[d]);
+      if (d != up || !open_top_) gap = std::min(gap, hi_[d] - x[d]);
+    }
+  }
+  return gap;
+}
+
+template <int Dim>
+void RunDiagnostics<Dim>::observe_bodies(Real t, const ParticleSet<Dim>& ps,
+                                         const NeighborGrid<Dim>& grid) {
+  if (ps.count(ParticleKind::Body) == 0) return;
+  inside_end_ = fluid_inside_bodies(ps, grid);
+  if (!inside_max_.seen || inside_end_ > inside_max_.value)
+    inside_max_ = Extreme{static_cast<Real>(inside_end_), t, Vec<Dim>::Zero(), -1, true};
+  const Real wall = body_wall_gap(ps);
+  if (wall < wall_gap_.value) wall_gap_ = Extreme{wall, t, Vec<Dim>::Zero(), -1, true};
+  const Real body = body_body_gap(ps, grid);
+  if (body < body_gap_.value) body_gap_ = Extreme{body, t, Vec<Dim>::Zero(), -1, true};
+}
+
+template <int Dim>
+nlohmann::ordered_json RunDiagnostics<Dim>::to_json() const {
+  nlohmann::ordered_json j;
+  j["since"] = t0_;
+  j["until"] = t_last_;
+  j["max_density_deviation"] = {{"value", density_.value},
+                                {"t", density_.t},
+                                {"at", point_json<Dim>(density_.where)},
+                                {"particle", density_.id}};
+  j["fluid_mass"] = {{"start", mass0_},
+                     {"end", mass_},
+                     {"relative_change", mass0_ > 0 ? (mass_ - mass0_) / mass0_ : 0.0}};
+  j["fluid_energy"] = {{"start", energy0_},
+                       {"end", energy_},
+                       {"min", energy_min_},
+                       {"max", energy_max_}};
+  auto gap = [](const Extreme& e) {
+    return e.seen ? nlohmann::ordered_json{{"value", e.value}, {"t", e.t}}
+                  : nlohmann::ordered_json(nullptr);
+  };
+  j["fluid_inside_bodies"] = {{"end", inside_end_},
+                              {"max", static_cast<int>(inside_max_.value)},
+                              {"t_max", inside_max_.t}};
+  j["min_body_wall_gap"] = gap(wall_gap_);
+  j["min_body_body_gap"] = gap(body_gap_);
+  return j;
+}
+
+template class RunDiagnostics<2>;
+template class RunDiagnostics<3>;
+
+}  // namespace floatsph

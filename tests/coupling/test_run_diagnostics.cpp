@@ -1,0 +1,117 @@
+// summary.json's `diagnostics` (coupling/run_diagnostics.h) on hand-built
+// particle sets: fluid found inside a ring of shell particles, the signed
+// gaps between two rings and to the tank walls, and the density, mass and
+// energy figures against values worked out by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "coupling/run_diagnostics.h"
+
+namespace floatsph {
+namespace {
+
+const Real dp = 0.01, h = 0.015;
+
+// A ring of shell particles (body `body`) of radius R about c, spaced about
+// dp, with outward normals.
+void add_ring(ParticleSet<2>& ps, const Vec<2>& c, Real R, int body) {
+  const int n = static_cast<int>(std::round(2 * std::numbers::pi * R / dp));
+  for (int k = 0; k < n; ++k) {
+    const Real a = 2 * std::numbers::pi * k / n;
+    const Vec<2> nrm(std::cos(a), std::sin(a));
+    ps.add(c + R * nrm, Vec<2>::Zero(), 1000, 0.1, ParticleKind::Body, body, nrm);
+  }
+}
+
+NeighborGrid<2> grid_on(const ParticleSet<2>& ps) {
+  NeighborGrid<2> g(2 * h);
+  g.build(ps.position);
+  return g;
+}
+
+RunDiagnostics<2> diagnostics() {
+  return RunDiagnostics<2>(1000, dp, Vec<2>(0, -9.81), Vec<2>(0, 0), Vec<2>(1, 1), true);
+}
+
+TEST(RunDiagnostics, FluidBehindTheShellCountsAsInside) {
+  ParticleSet<2> ps;
+  add_ring(ps, Vec<2>(0.5, 0.5), 0.1, 0);
+  // Inside, just behind the shell (0.6 dp) and deeper (1.5 dp): both within
+  // 2 h of a shell particle.
+  ps.add(Vec<2>(0.5 + 0.1 - 0.006, 0.5), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  ps.add(Vec<2>(0.5, 0.5 - 0.1 + 0.015), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  // Outside at 0.5 dp and 1 dp, and one far away.
+  ps.add(Vec<2>(0.5 - 0.1 - 0.005, 0.5), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  ps.add(Vec<2>(0.5 + 0.0707 + 0.007, 0.5 + 0.0707 + 0.007), Vec<2>::Zero(), 1000, 0.1,
+         ParticleKind::Fluid);
+  ps.add(Vec<2>(0.1, 0.1), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  const auto g = grid_on(ps);
+  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, g), 2);
+}
+
+TEST(RunDiagnostics, SignedGapsBetweenRingsAndToTheWalls) {
+  ParticleSet<2> ps;
+  add_ring(ps, Vec<2>(0.3, 0.2), 0.1, 0);
+  // The second ring 0.19 from the first: the shells overlap by 0.01 (on the
+  // line of centres; elsewhere less), up to the spacing of the rings.
+  add_ring(ps, Vec<2>(0.49, 0.2), 0.1, 1);
+  const auto g = grid_on(ps);
+  const Real gap = RunDiagnostics<2>::body_body_gap(ps, g);
+  EXPECT_LT(gap, -0.006);
+  EXPECT_GT(gap, -0.012);
+  // Centres 0.22 apart: a gap of 0.02 on the line of centres (within 2 h).
+  ParticleSet<2> apart;
+  add_ring(apart, Vec<2>(0.3, 0.2), 0.1, 0);
+  add_ring(apart, Vec<2>(0.52, 0.2), 0.1, 1);
+  const auto ga = grid_on(apart);
+  const Real apart_gap = RunDiagnostics<2>::body_body_gap(apart, ga);
+  EXPECT_GT(apart_gap, 0.019);
+  EXPECT_LT(apart_gap, 0.0205);
+  // Lowest shell point 0.1 above the floor (the ring's particles miss the
+  // lowest point by 3e-5); the ring through the left wall by 0.05.
+  const auto d = diagnostics();
+  EXPECT_NEAR(d.body_wall_gap(apart), 0.1, 1e-4);
+  ParticleSet<2> through;
+  add_ring(through, Vec<2>(0.05, 0.5), 0.1, 0);
+  EXPECT_NEAR(d.body_wall_gap(through), -0.05, 2e-4);
+  // The lid of an open tank does not count; a closed one's does.
+  ParticleSet<2> high;
+  add_ring(high, Vec<2>(0.5, 0.95), 0.1, 0);
+  EXPECT_NEAR(d.body_wall_gap(high), 0.4, 1e-12);
+  const RunDiagnostics<2> closed(1000, dp, Vec<2>(0, -9.81), Vec<2>(0, 0), Vec<2>(1, 1), false);
+  EXPECT_NEAR(closed.body_wall_gap(high), -0.05, 1e-4);
+}
+
+TEST(RunDiagnostics, DensityMassAndEnergyFigures) {
+  ParticleSet<2> ps;
+  ps.add(Vec<2>(0.2, 0.1), Vec<2>(0, 0), 1000, 0.1, ParticleKind::Fluid);
+  ps.add(Vec<2>(0.4, 0.3), Vec<2>(2, 0), 1030, 0.1, ParticleKind::Fluid);  // id 1
+  ps.add(Vec<2>(0.6, -0.01), Vec<2>(0, 0), 1500, 0.1, ParticleKind::Wall);  // not fluid
+  auto d = diagnostics();
+  d.observe(0.0, ps);
+  // Energy from the floor: 0.1 (9.81 0.1 + 9.81 0.3 + 0.5 4) = 0.5924 J.
+  ps.density[1] = 960;  // |rho/rho0 - 1| 0.04 at t = 0.5
+  ps.velocity[1] = Vec<2>(0, 0);
+  ps.position[0] = Vec<2>(std::nan(""), 0);  // skipped, as the guard names it
+  d.observe(0.5, ps);
+  const auto j = d.to_json();
+  EXPECT_NEAR(j["max_density_deviation"]["value"].get<double>(), 0.04, 1e-12);
+  EXPECT_EQ(j["max_density_deviation"]["t"].get<double>(), 0.5);
+  EXPECT_EQ(j["max_density_deviation"]["particle"].get<int>(), 1);
+  EXPECT_NEAR(j["max_density_deviation"]["at"][2].get<double>(), 0.3, 1e-12);
+  EXPECT_NEAR(j["fluid_energy"]["start"].get<double>(), 0.5924, 1e-12);
+  EXPECT_NEAR(j["fluid_energy"]["end"].get<double>(), 0.1 * 9.81 * 0.3, 1e-12);
+  EXPECT_NEAR(j["fluid_energy"]["max"].get<double>(), 0.5924, 1e-12);
+  EXPECT_NEAR(j["fluid_mass"]["start"].get<double>(), 0.2, 1e-12);
+  EXPECT_NEAR(j["fluid_mass"]["relative_change"].get<double>(), -0.5, 1e-12);
+  EXPECT_EQ(j["since"].get<double>(), 0.0);
+  EXPECT_EQ(j["until"].get<double>(), 0.5);
+  // No bodies observed: no gaps.
+  EXPECT_TRUE(j["min_body_wall_gap"].is_null());
+  EXPECT_EQ(j["fluid_inside_bodies"]["max"].get<int>(), 0);
+}
+
+}  // namespace
+}  // namespace floatsph
