@@ -30,7 +30,7 @@ enum class JointType { Hinge };
 enum class BodyEngineKind { Bullet, Analytic };
 // Coupling choices (coupling/ acts on them; defined here, below coupling/).
 enum class WrenchMethod { Pairwise, PressureIntegration };  // coupling.force
-enum class AddedMassModel { None, Displaced };              // coupling.added_mass.model
+enum class AddedMassModel { None, Displaced, Auto };        // coupling.added_mass.model
 enum class ShellLayout { Lattice, Surface };                // bodies[i].shell.placement
 enum class WaveAbsorption { None, Active };                 // waves.absorption
 
@@ -99,7 +99,8 @@ FLOATSPH_ENUM_NAMES(JointType, std::pair{JointType::Hinge, EnumText("hinge")})
 FLOATSPH_ENUM_NAMES(WrenchMethod, std::pair{WrenchMethod::Pairwise, EnumText("pairwise")},
                     std::pair{WrenchMethod::PressureIntegration, EnumText("pressure_integration")})
 FLOATSPH_ENUM_NAMES(AddedMassModel, std::pair{AddedMassModel::None, EnumText("none")},
-                    std::pair{AddedMassModel::Displaced, EnumText("displaced")})
+                    std::pair{AddedMassModel::Displaced, EnumText("displaced")},
+                    std::pair{AddedMassModel::Auto, EnumText("auto")})
 FLOATSPH_ENUM_NAMES(OutflowMode, std::pair{OutflowMode::Remove, EnumText("remove")},
                     std::pair{OutflowMode::Fail, EnumText("fail")})
 FLOATSPH_ENUM_NAMES(PaddleKind, std::pair{PaddleKind::Piston, EnumText("piston")},

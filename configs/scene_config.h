@@ -253,7 +253,7 @@ struct CouplingConfig {
   int body_substeps = 1;                        // body-engine steps per coupling interval
   BodyEngineKind engine = BodyEngineKind::Bullet;
   // Added-mass stabilisation of the body update (coupling/added_mass.h).
-  AddedMassModel added_mass = AddedMassModel::Displaced;
+  AddedMassModel added_mass = AddedMassModel::Auto;
   Real added_mass_coefficient = 1.0;
 };
 

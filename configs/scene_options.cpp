@@ -238,7 +238,7 @@ std::vector<SceneOption> build_table() {
                     "added-mass stabilisation of the body update"));
   t.push_back(
       value("coupling.added_mass.model", FLOATSPH_MEMBER(coupling.added_mass), kAny,
-            "displaced (the wetted share of the displaced fluid's mass and inertia) or none"));
+            "auto (displaced for bodies lighter than half the fluid), displaced or none"));
   t.push_back(value("coupling.added_mass.coefficient",
                     FLOATSPH_MEMBER(coupling.added_mass_coefficient), kPositive,
                     "multiplies the displaced estimate"));

@@ -55,9 +55,16 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
   add_shell_particles<Dim>(ps, shells, descs, levels, o, -s.gravity[2]);
   MooringRows moorings = add_links_to_engine(s, index, *engine);
   CouplingSettings cs = coupling_settings_from(s);
-  if (s.coupling.added_mass == AddedMassModel::Displaced)
-    for (const BodyDescription& d : descs)
-      cs.displaced.push_back(displaced_fluid(d, s.fluid.density));
+  if (s.coupling.added_mass != AddedMassModel::None) {
+    for (const BodyDescription& d : descs) {
+      DisplacedFluid f = displaced_fluid(d, s.fluid.density);
+      // auto: only bodies lighter than half the fluid, where the plain update
+      // is measured to need it (README, coupling.added_mass); elsewhere the
+      // stabilisation would only add its lag.
+      if (s.coupling.added_mass == AddedMassModel::Auto && !(f.mass > 2 * d.mass)) f = {};
+      cs.displaced.push_back(f);
+    }
+  }
   return std::make_unique<RigidBodyCoupling<Dim>>(
       std::move(engine), names, std::move(moorings.names), std::move(moorings.bodies),
       std::move(shells), cs);

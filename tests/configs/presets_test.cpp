@@ -58,7 +58,7 @@ TEST(Presets, PaperDefaults2d) {
   EXPECT_EQ(c.shepard_every, 30);
   EXPECT_FALSE(c.tensile_correction);  // off: it breaks the study's buoyant and exit cases
   EXPECT_DOUBLE_EQ(c.tensile_epsilon, 0.2);
-  EXPECT_EQ(s.coupling.added_mass, AddedMassModel::Displaced);
+  EXPECT_EQ(s.coupling.added_mass, AddedMassModel::Auto);
   EXPECT_DOUBLE_EQ(s.coupling.added_mass_coefficient, 1.0);
   EXPECT_EQ(s.coupling.interval_steps, 10);
   EXPECT_EQ(s.coupling.force, WrenchMethod::PressureIntegration);
