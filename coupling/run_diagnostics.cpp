@@ -1,5 +1,6 @@
 #include "coupling/run_diagnostics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -13,21 +14,6 @@ template <int Dim>
 nlohmann::ordered_json point_json(const Vec<Dim>& p) {
   const Vec3 w = to_world3<Dim>(p);
   return nlohmann::ordered_json::array({w[0], w[1], w[2]});
-}
-
-// The nearest shell particle of a body other than `skip_body` (-1: any
-// body) to point p within the grid radius, or -1.
-template <int Dim>
-int nearest_shell(const Vec<Dim>& p, int skip_body, const ParticleSet<Dim>& ps,
-                  const NeighborGrid<Dim>& grid) {
-  int best = -1;
-  Real best_r2 = kInf;
-  grid.for_each_near_point(p, ps.position, [&](int j, const Vec<Dim>&, Real r2) {
-    if (ps.kind[j] != ParticleKind::Body || ps.body[j] == skip_body) return;
-    if (ps.boundary_normal[j].squaredNorm() == 0.0) return;  // no normal to side with
-    if (r2 < best_r2) best_r2 = r2, best = j;
-  });
-  return best;
 }
 
 }  // namespace
@@ -71,26 +57,76 @@ void RunDiagnostics<Dim>::observe(Real t, const ParticleSet<Dim>& ps) {
 }
 
 template <int Dim>
+std::vector<char> RunDiagnostics<Dim>::outer_layer(const ParticleSet<Dim>& ps,
+                                                   const NeighborGrid<Dim>& grid, Real dp) {
+  std::vector<char> outer(ps.index_of_id.size(), 0);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != ParticleKind::Body) continue;
+    const Vec<Dim>& n = ps.boundary_normal[i];
+    if (n.squaredNorm() == 0.0) continue;  // no normal to side with
+    bool covered = false;
+    grid.for_each_neighbor(static_cast<int>(i), ps.position, [&](int j, const Vec<Dim>& r, Real) {
+      if (ps.kind[j] != ParticleKind::Body || ps.body[j] != ps.body[i]) return;
+      const Real along = -r.dot(n);  // r = x_i - x_j
+      if (along > 0.5 * dp && (-r - along * n).norm() < 0.75 * dp) covered = true;
+    });
+    outer[ps.id[i]] = !covered;
+  }
+  return outer;
+}
+
+template <int Dim>
+void RunDiagnostics<Dim>::plane_distances(const Vec<Dim>& p, int skip_body,
+                                          const ParticleSet<Dim>& ps,
+                                          const NeighborGrid<Dim>& grid,
+                                          const std::vector<char>& outer, Real dp,
+                                          std::vector<Real>& d, std::vector<char>& under) {
+  std::fill(d.begin(), d.end(), -kInf);
+  std::fill(under.begin(), under.end(), 0);
+  grid.for_each_near_point(p, ps.position, [&](int j, const Vec<Dim>& r, Real) {
+    if (ps.kind[j] != ParticleKind::Body || ps.body[j] == skip_body) return;
+    if (static_cast<std::size_t>(ps.id[j]) >= outer.size() || !outer[ps.id[j]]) return;
+    const std::size_t b = static_cast<std::size_t>(ps.body[j]);
+    if (b >= d.size()) d.resize(b + 1, -kInf), under.resize(b + 1, 0);
+    const Vec<Dim>& n = ps.boundary_normal[j];
+    const Real along = r.dot(n);  // r = p - x_j
+    d[b] = std::max(d[b], along);
+    if ((r - along * n).norm() <= dp) under[b] = 1;
+  });
+}
+
+template <int Dim>
 int RunDiagnostics<Dim>::fluid_inside_bodies(const ParticleSet<Dim>& ps,
-                                             const NeighborGrid<Dim>& grid) {
+                                             const NeighborGrid<Dim>& grid,
+                                             const std::vector<char>& outer, Real dp) {
   int inside = 0;
+  std::vector<Real> d;
+  std::vector<char> under;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != ParticleKind::Fluid || !ps.position[i].allFinite()) continue;
-    const int s = nearest_shell(ps.position[i], -1, ps, grid);
-    if (s >= 0 && (ps.position[i] - ps.position[s]).dot(ps.boundary_normal[s]) < 0.0) ++inside;
+    plane_distances(ps.position[i], -1, ps, grid, outer, dp, d, under);
+    for (std::size_t b = 0; b < d.size(); ++b)
+      if (d[b] < 0.0 && d[b] > -kInf && under[b]) {
+        ++inside;
+        break;
+      }
   }
   return inside;
 }
 
 template <int Dim>
 Real RunDiagnostics<Dim>::body_body_gap(const ParticleSet<Dim>& ps,
-                                        const NeighborGrid<Dim>& grid) {
+                                        const NeighborGrid<Dim>& grid,
+                                        const std::vector<char>& outer, Real dp) {
   Real gap = kInf;
+  std::vector<Real> d;
+  std::vector<char> under;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != ParticleKind::Body || !ps.position[i].allFinite()) continue;
-    const int s = nearest_shell(ps.position[i], ps.body[i], ps, grid);
-    if (s >= 0)
-      gap = std::min(gap, (ps.position[i] - ps.position[s]).dot(ps.boundary_normal[s]));
+    if (static_cast<std::size_t>(ps.id[i]) >= outer.size() || !outer[ps.id[i]]) continue;
+    plane_distances(ps.position[i], ps.body[i], ps, grid, outer, dp, d, under);
+    for (std::size_t b = 0; b < d.size(); ++b)
+      if (d[b] > -kInf && (d[b] >= 0.0 || under[b])) gap = std::min(gap, d[b]);
   }
   return gap;
 }
@@ -114,12 +150,13 @@ template <int Dim>
 void RunDiagnostics<Dim>::observe_bodies(Real t, const ParticleSet<Dim>& ps,
                                          const NeighborGrid<Dim>& grid) {
   if (ps.count(ParticleKind::Body) == 0) return;
-  inside_end_ = fluid_inside_bodies(ps, grid);
+  if (outer_.empty()) outer_ = outer_layer(ps, grid, dp_);
+  inside_end_ = fluid_inside_bodies(ps, grid, outer_, dp_);
   if (!inside_max_.seen || inside_end_ > inside_max_.value)
     inside_max_ = Extreme{static_cast<Real>(inside_end_), t, Vec<Dim>::Zero(), -1, true};
   const Real wall = body_wall_gap(ps);
   if (wall < wall_gap_.value) wall_gap_ = Extreme{wall, t, Vec<Dim>::Zero(), -1, true};
-  const Real body = body_body_gap(ps, grid);
+  const Real body = body_body_gap(ps, grid, outer_, dp_);
   if (body < body_gap_.value) body_gap_ = Extreme{body, t, Vec<Dim>::Zero(), -1, true};
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "sph/neighbor_grid.h"
 #include "sph/particle_set.h"
@@ -27,15 +28,31 @@ class RunDiagnostics {
   // 2 h): fluid inside bodies and the gaps of the bodies.
   void observe_bodies(Real t, const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid);
 
-  // A fluid particle is inside a body when its nearest shell particle s
-  // (within the grid radius) has it behind its outward normal:
-  // (x - x_s) . n_s < 0. Returns their count.
-  static int fluid_inside_bodies(const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid);
-  // The smallest signed distance from a shell particle of one body to a
-  // shell particle of another along the latter's normal, the nearest one
-  // within the grid radius (negative: the shells overlap); +inf when no two
-  // bodies come that close.
-  static Real body_body_gap(const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid);
+  // Flags, by particle id, of the shell particles on a body's outer layer:
+  // no shell particle of the same body within the grid radius lies in front
+  // of it along its normal (by more than dp/2, within 0.75 dp of the normal
+  // line). Bodies are rigid, so the flags found once hold for the run.
+  static std::vector<char> outer_layer(const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
+                                       Real dp);
+  // Signed distance of p to each body (d[body], -inf where none is near):
+  // the largest (p - x_s) . n_s over the body's outer shell particles s
+  // within the grid radius. Exact inside a convex body's faces, a lower
+  // bound of the distance outside; the nearest shell particle alone would
+  // side a point beside a corner with the other face. under[body]: p lies
+  // within dp of the normal line of one of them (a point behind a lone
+  // corner particle, beyond the shell's edge or a hole in it, is not
+  // inside: negative distances count only with `under`).
+  static void plane_distances(const Vec<Dim>& p, int skip_body, const ParticleSet<Dim>& ps,
+                              const NeighborGrid<Dim>& grid, const std::vector<char>& outer,
+                              Real dp, std::vector<Real>& d, std::vector<char>& under);
+  // Fluid particles inside a body: a negative plane distance to it.
+  static int fluid_inside_bodies(const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
+                                 const std::vector<char>& outer, Real dp);
+  // The smallest plane distance of an outer shell particle of one body to
+  // another body (negative: the shells overlap); +inf when no two bodies
+  // come within the grid radius.
+  static Real body_body_gap(const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
+                            const std::vector<char>& outer, Real dp);
   // The smallest signed distance from a shell particle to the tank box's
   // faces (negative: through a wall); the lid is skipped for an open top.
   Real body_wall_gap(const ParticleSet<Dim>& ps) const;
@@ -56,6 +73,7 @@ class RunDiagnostics {
   Real t0_ = 0, t_last_ = 0;
   Real mass0_ = 0, mass_ = 0, energy0_ = 0, energy_ = 0, energy_min_ = 0, energy_max_ = 0;
   Extreme density_;  // largest |rho/rho0 - 1|
+  std::vector<char> outer_;  // outer_layer(), found at the first observe_bodies()
   int inside_end_ = 0;
   Extreme inside_max_, wall_gap_, body_gap_;
 };

@@ -2,7 +2,7 @@
 """Stress suite: a matrix of deliberately hard scenes (issue #11, items 1-9).
 
   tools/stress.py [--quick] [--only PATTERN] [--floatsph BIN] [--work DIR]
-                  [--report DIR] [--jobs N] [--list]
+                  [--report DIR] [--jobs N] [--reuse] [--list]
 
 Every row is a generated scene (tools/stress_scenes.py), written as YAML
 into WORK/scenes (and, with --report, DIR/scenes), run with
@@ -86,7 +86,32 @@ def kill_group(pid):
         pass
 
 
-def run_row(row, floatsph, work):
+def read_back(row, out, rc, err, wall, cpu):
+    try:
+        summary = json.loads((out / "summary.json").read_text())
+    except (OSError, ValueError):
+        summary = {}
+    res = {"rc": rc, "summary": summary, "stderr": err,
+           "probes": stress_metrics.read_csv(out / "probes.csv"),
+           "bodies": stress_metrics.read_csv(out / "bodies.csv"), "wall": wall, "cpu": cpu}
+    return stress_metrics.evaluate(row, res)
+
+
+def reuse_row(row, work):
+    """The figures of a run already in WORK/runs/NAME (--reuse), or None."""
+    out = work / "runs" / row.name
+    try:
+        run = json.loads((out / "stress_run.json").read_text())
+    except (OSError, ValueError):
+        return None
+    return read_back(row, out, run["rc"], run["stderr"], run["wall"], run["cpu"])
+
+
+def run_row(row, floatsph, work, reuse=False):
+    if reuse:
+        r = reuse_row(row, work)
+        if r is not None:
+            return r
     scene = work / "scenes" / (row.name + ".yaml")
     out = work / "runs" / row.name
     if out.exists():
@@ -109,15 +134,11 @@ def run_row(row, floatsph, work):
         err = err_file.read()
     wall = time.monotonic() - t0
     cpu = usage.ru_utime + usage.ru_stime
-    try:
-        summary = json.loads((out / "summary.json").read_text())
-    except (OSError, ValueError):
-        summary = {}
-    res = {"rc": rc, "summary": summary, "stderr": err.decode("utf-8", "replace"),
-           "probes": stress_metrics.read_csv(out / "probes.csv"),
-           "bodies": stress_metrics.read_csv(out / "bodies.csv"), "wall": wall,
-           "cpu": cpu}
-    return stress_metrics.evaluate(row, res)
+    err = err.decode("utf-8", "replace")
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "stress_run.json").write_text(json.dumps(
+        {"rc": rc, "stderr": err[-4000:], "wall": wall, "cpu": cpu}))
+    return read_back(row, out, rc, err, wall, cpu)
 
 
 def shown_dir(path):
@@ -178,8 +199,8 @@ cores at one thread per run): item 1 2D dp = 0.02 m (water 0.2 m deep,
 10 particles), 3D dp = 0.04 m (0.24 m, 6 particles), box 0.12 x 0.08 m at
 dp = 0.02; item 2 dp = 0.02 m, cylinder D = 0.12 m (6 particles across) in
 a 0.6 m x 0.45 m tank, 0.4 s; item 3 dp = 0.02 m, cylinder D = 0.12 m,
-wedge breadth 0.24 m, water 0.3 m; item 4 dp = 0.02 m, D = 0.12 m, water
-0.4 m; item 5 dp = 0.015 m, a 0.3 m x 0.3 m column, 0.8 s, v_max =
+wedge breadth 0.24 m, water 0.3 m; item 4 the study's exit geometry (D = 0.5 m,
+water 1.5 m, tank 4 m) at dp = 0.05 m; item 5 dp = 0.015 m, a 0.3 m x 0.3 m column, 0.8 s, v_max =
 sqrt(2 g 0.3) = 2.43 m/s; item 6 dp = 0.02 m; item 7 dp = 0.02 m;
 item 8 dp = 0.02 m; item 9 dp = 0.015 m, tank 0.6 m, water 0.15 m,
 piston amplitude 4 mm at the first sloshing period, 20 s."""
@@ -194,10 +215,11 @@ time); *Δm/m*: `diagnostics.fluid_mass.relative_change`; *energy drift*:
 (E_end − E_start)/E_start of fluid (diagnostics.fluid_energy) plus bodies
 (bodies.csv), potential energy from the tank floor, for closed systems
 only (no prescribed body, nothing removed); *fluid in body*: fluid
-particles behind the nearest shell particle's normal, at the end / the
-most at any probe time; *min gap*: the smallest signed distance from a
-shell particle to the tank faces or another body's shell (negative:
-through it), in dp; *removed*: fluid particles that left the domain;
+particles behind a body's outer shell layer (at least dp/2 inside its
+surface), at the end / the most at any probe time; *min gap*: the smallest
+gap between surfaces (a body and the tank faces: the outer shell layer's
+distance − dp/2; two bodies: − dp), in dp, negative through a wall or into
+another body; *removed*: fluid particles that left the domain;
 *wall / cpu*: seconds of wall time and of the run's own CPU time (user +
 system: the machine is shared, so CPU time is the cost of a row)."""
 
@@ -311,6 +333,9 @@ def main(argv=None):
                     help="write DIR/STABILITY.md, the maps and DIR/scenes/*.yaml")
     ap.add_argument("--jobs", type=int, default=1, metavar="N",
                     help="runs at once, each on one thread (default 1)")
+    ap.add_argument("--reuse", action="store_true",
+                    help="read back the rows already run in WORK/runs (their figures, "
+                    "wall and CPU time) instead of running them again")
     ap.add_argument("--list", action="store_true", help="list the rows and exit")
     args = ap.parse_args(argv)
     if args.jobs < 1:
@@ -343,7 +368,7 @@ def main(argv=None):
     t0 = time.monotonic()
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = {pool.submit(run_row, row, floatsph, work): row for row in rows}
+        futures = {pool.submit(run_row, row, floatsph, work, args.reuse): row for row in rows}
         for fut in concurrent.futures.as_completed(futures):
             row = futures[fut]
             r = fut.result()
@@ -355,6 +380,10 @@ def main(argv=None):
                 ("  | " + r["why"]) if r["why"] else ""), flush=True)
             if not r["passed"]:
                 print("     reproduce: %s" % command_for(row, scene_dir), flush=True)
+            if report and len(results) % 10 == 0 and len(results) < len(rows):
+                # A report of the rows so far: a matrix stopped early keeps them.
+                write_report([results[x.name] for x in rows if x.name in results], rows, report,
+                             args, time.monotonic() - t0)
     total = time.monotonic() - t0
     ordered = [results[r.name] for r in rows]
     if report:

@@ -178,19 +178,36 @@ def check_equilibrium(row, res):
         % (dz / dp, dx / dp, creep / dp)
 
 
+# The outer layer of a body's shell lies dp/2 inside its surface (surface
+# placement, coupling/body_shell.cpp; lattice: 0-1 dp), so the surface of a
+# body is dp/2 beyond what summary.json's gaps measure from its shell
+# particles: to a tank face the surface gap is the reading - dp/2, between
+# two bodies the reading - dp.
+SHELL_DEPTH = 0.5
+
+
+def surface_gaps(diag, dp):
+    """(to a wall, to another body) between surfaces, in dp; None where the
+    run has no such figure."""
+    w = diag.get("min_body_wall_gap")
+    b = diag.get("min_body_body_gap")
+    return (w["value"] / dp - SHELL_DEPTH if w else None,
+            b["value"] / dp - 2 * SHELL_DEPTH if b else None)
+
+
 def check_floor(row, res):
-    """No body through the floor or a wall: the smallest signed gap between
-    a shell particle and the tank faces >= -0.5 dp."""
-    d = res["summary"].get("diagnostics", {}).get("min_body_wall_gap")
-    if not d:
+    """No body through the floor or a wall: its lowest surface point (the
+    outer shell particles' smallest distance to the tank faces - dp/2)
+    >= -0.5 dp."""
+    wall, _ = surface_gaps(res["summary"].get("diagnostics", {}), row.scene["fluid"]["dp"])
+    if wall is None:
         return False, "no body-wall gap"
-    dp = row.scene["fluid"]["dp"]
-    return d["value"] >= -0.5 * dp, "lowest shell point %.2f dp from a wall (limit -0.5)" % (
-        d["value"] / dp)
+    return wall >= -0.5, "lowest surface point %.2f dp from a wall (limit -0.5)" % wall
 
 
 def check_no_leak(row, res):
-    """No fluid particle inside a body at any probe time."""
+    """No fluid particle inside a body (behind its outer shell layer, so at
+    least dp/2 inside the surface) at any probe time."""
     d = res["summary"].get("diagnostics", {}).get("fluid_inside_bodies")
     if d is None:
         return False, "no count of fluid inside bodies"
@@ -198,15 +215,14 @@ def check_no_leak(row, res):
 
 
 def check_overlap(row, res):
-    """Shells do not overlap by more than 0.5 dp (body-body), nor a wall."""
-    diag = res["summary"].get("diagnostics", {})
-    dp = row.scene["fluid"]["dp"]
-    vals = [diag[k]["value"] for k in ("min_body_body_gap", "min_body_wall_gap")
-            if diag.get(k)]
-    if not vals:
+    """Surfaces do not overlap by more than 0.5 dp (body-body), nor a body
+    and a wall."""
+    gaps = [g for g in surface_gaps(res["summary"].get("diagnostics", {}),
+                                    row.scene["fluid"]["dp"]) if g is not None]
+    if not gaps:
         return True, "no two solids within 2 h"
-    m = min(vals)
-    return m >= -0.5 * dp, "smallest shell gap %.2f dp (limit -0.5)" % (m / dp)
+    m = min(gaps)
+    return m >= -0.5, "smallest surface gap %.2f dp (limit -0.5)" % m
 
 
 def check_removed(row, res):
@@ -287,8 +303,8 @@ def evaluate(row, res):
     has_bodies = bool(row.scene.get("bodies"))
     out["inside_end"] = fi["end"] if fi and has_bodies else None
     out["inside_max"] = fi["max"] if fi and has_bodies else None
-    gaps = [diag[k]["value"] for k in ("min_body_wall_gap", "min_body_body_gap") if diag.get(k)]
-    out["min_gap_dp"] = min(gaps) / dp if gaps else None
+    gaps = [g for g in surface_gaps(diag, dp) if g is not None]
+    out["min_gap_dp"] = min(gaps) if gaps else None
     out["removed"] = s.get("particles", {}).get("removed")
     out["wall"] = res["wall"]
     out["cpu"] = res.get("cpu")

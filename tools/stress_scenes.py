@@ -161,17 +161,24 @@ def item3(preset):
 
 
 def item4(preset):
+    """The study's forced exit (configs/paper/cylinder_exit_forced.yaml: R =
+    0.25 m, centre 1 m under the surface of water 1.5 m deep, tank 4 m
+    wide) at dp = 0.05 m, until the cylinder is 0.05 m clear of the still
+    surface."""
     rows = []
-    dp, R, W, H = 0.02, 0.06, 0.6, 0.4
+    dp, R, W, H = 0.05, 0.25, 4.0, 1.5
     for v in (1, 2, 4):
         name = "exit_v%d_%s" % (v, preset)
-        zc = H - 0.2
-        end = (0.2 + R + 0.06) / v
-        s = base(name, 2, end, dp, [W, 0.8], layer(W, H), preset, open_top=True, probe=end / 200)
+        zc = 0.5
+        end = (H - zc + R + 0.05) / v
+        s = base(name, 2, end, dp, [W, 3.0], layer(W, H), preset, open_top=True,
+                 probe=end / 200)
         s["bodies"] = [{"name": "cylinder", "shape": {"type": "circle", "radius": R},
                         "position": [r4(W / 2), r4(zc)], "density": 1000,
                         "motion": "prescribed", "velocity": [0, v]}]
-        rows.append(Row(name, 4, preset, s, 240, (), quick=preset == "modern" and v == 2))
+        s["probes"] += [{"name": "eta_%03d" % round(100 * x), "type": "elevation", "x": r4(x)}
+                        for x in (W / 2, W / 2 + 0.5, W / 2 + 1.0)]
+        rows.append(Row(name, 4, preset, s, 600, (), quick=preset == "modern" and v == 4))
     return rows
 
 
@@ -299,8 +306,10 @@ def item9(preset):
 
 
 def all_rows():
+    """Every row; the short ones first, so that a matrix stopped early has
+    most of its rows (the report orders them by item)."""
     rows = []
-    for item in (item1, item2, item3, item4, item5, item6, item7, item8, item9):
+    for item in (item8, item4, item3, item2, item5, item6, item7, item9, item1):
         for p in PRESETS:
             rows += item(p)
     return rows

@@ -48,7 +48,68 @@ TEST(RunDiagnostics, FluidBehindTheShellCountsAsInside) {
          ParticleKind::Fluid);
   ps.add(Vec<2>(0.1, 0.1), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
   const auto g = grid_on(ps);
-  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, g), 2);
+  const auto outer = RunDiagnostics<2>::outer_layer(ps, g, dp);
+  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, g, outer, dp), 2);
+}
+
+TEST(RunDiagnostics, InnerLayersAreNotTheSurface) {
+  ParticleSet<2> ps;
+  add_ring(ps, Vec<2>(0.5, 0.5), 0.1, 0);
+  const std::size_t n_outer = ps.size();
+  add_ring(ps, Vec<2>(0.5, 0.5), 0.1 - dp, 0);
+  add_ring(ps, Vec<2>(0.5, 0.5), 0.1 - 2 * dp, 0);
+  // Fluid between the outer ring and the first inner one: in front of the
+  // inner ring's planes, behind the surface.
+  ps.add(Vec<2>(0.5 + 0.1 - 0.004, 0.5), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  const auto g = grid_on(ps);
+  const auto outer = RunDiagnostics<2>::outer_layer(ps, g, dp);
+  int flagged = 0;
+  for (std::size_t i = 0; i < ps.size() - 1; ++i) flagged += outer[ps.id[i]];
+  EXPECT_EQ(flagged, static_cast<int>(n_outer));
+  for (std::size_t i = 0; i < n_outer; ++i) EXPECT_TRUE(outer[ps.id[i]]) << i;
+  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, g, outer, dp), 1);
+}
+
+// A square shell (side 0.1, a particle every dp, corners with the diagonal
+// normal): fluid beside a corner is nearest the corner or the other face's
+// particle, yet outside; fluid just inside a face near the corner is inside.
+TEST(RunDiagnostics, FluidBesideACornerIsOutside) {
+  ParticleSet<2> ps;
+  const Real a = 0.05;
+  const Vec<2> c(0.5, 0.5);
+  for (int k = -5; k <= 5; ++k) {
+    const Real s = k * dp;
+    const bool corner = std::abs(k) == 5;
+    auto add = [&](Vec<2> x, Vec<2> n) {
+      ps.add(c + x, Vec<2>::Zero(), 1000, 0.1, ParticleKind::Body, 0, n.normalized());
+    };
+    add(Vec<2>(s, -a), corner ? Vec<2>(k > 0 ? 1 : -1, -1) : Vec<2>(0, -1));
+    add(Vec<2>(s, a), corner ? Vec<2>(k > 0 ? 1 : -1, 1) : Vec<2>(0, 1));
+    if (!corner) {
+      add(Vec<2>(-a, s), Vec<2>(-1, 0));
+      add(Vec<2>(a, s), Vec<2>(1, 0));
+    }
+  }
+  // 0.3 dp below the bottom face, 0.4 dp in from the corner: nearest the
+  // corner particle, whose diagonal plane has it behind (by 0.07 dp), but in
+  // front of the bottom face's plane; 0.2 dp beside the right face, 0.45 dp
+  // above the corner; and inside, 0.3 dp from both faces.
+  const Vec<2> below = c + Vec<2>(a - 0.004, -a - 0.003);
+  const Vec<2> beside = c + Vec<2>(a + 0.002, -a + 0.0045);
+  const Vec<2> inside = c + Vec<2>(a - 0.003, -a + 0.003);
+  for (const Vec<2>& x : {below, beside, inside})
+    ps.add(x, Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  const auto g = grid_on(ps);
+  const auto outer = RunDiagnostics<2>::outer_layer(ps, g, dp);
+  std::vector<Real> d;
+  std::vector<char> under;
+  RunDiagnostics<2>::plane_distances(below, -1, ps, g, outer, dp, d, under);
+  EXPECT_NEAR(d[0], 0.003, 1e-12);  // the bottom face's plane
+  RunDiagnostics<2>::plane_distances(beside, -1, ps, g, outer, dp, d, under);
+  EXPECT_NEAR(d[0], 0.002, 1e-12);
+  RunDiagnostics<2>::plane_distances(inside, -1, ps, g, outer, dp, d, under);
+  EXPECT_NEAR(d[0], -0.003, 1e-12);
+  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, g, outer, dp), 1);
 }
 
 TEST(RunDiagnostics, SignedGapsBetweenRingsAndToTheWalls) {
@@ -58,7 +119,7 @@ TEST(RunDiagnostics, SignedGapsBetweenRingsAndToTheWalls) {
   // line of centres; elsewhere less), up to the spacing of the rings.
   add_ring(ps, Vec<2>(0.49, 0.2), 0.1, 1);
   const auto g = grid_on(ps);
-  const Real gap = RunDiagnostics<2>::body_body_gap(ps, g);
+  const Real gap = RunDiagnostics<2>::body_body_gap(ps, g, RunDiagnostics<2>::outer_layer(ps, g, dp), dp);
   EXPECT_LT(gap, -0.006);
   EXPECT_GT(gap, -0.012);
   // Centres 0.22 apart: a gap of 0.02 on the line of centres (within 2 h).
@@ -66,7 +127,8 @@ TEST(RunDiagnostics, SignedGapsBetweenRingsAndToTheWalls) {
   add_ring(apart, Vec<2>(0.3, 0.2), 0.1, 0);
   add_ring(apart, Vec<2>(0.52, 0.2), 0.1, 1);
   const auto ga = grid_on(apart);
-  const Real apart_gap = RunDiagnostics<2>::body_body_gap(apart, ga);
+  const Real apart_gap =
+      RunDiagnostics<2>::body_body_gap(apart, ga, RunDiagnostics<2>::outer_layer(apart, ga, dp), dp);
   EXPECT_GT(apart_gap, 0.019);
   EXPECT_LT(apart_gap, 0.0205);
   // Lowest shell point 0.1 above the floor (the ring's particles miss the

@@ -111,8 +111,11 @@ class Checks(unittest.TestCase):
     def test_floor_overlap_and_leak(self):
         row = row_of("contact_stack_modern")
         dp = row.scene["fluid"]["dp"]
-        diag = {"min_body_wall_gap": {"value": -0.4 * dp, "t": 0.2},
-                "min_body_body_gap": {"value": -0.6 * dp, "t": 0.3},
+        # Shell readings: the outer layer dp/2 inside each surface. The wall
+        # reading 0.1 dp: surface 0.4 dp through the floor; the body reading
+        # 0.4 dp: surfaces overlapping by 0.6 dp.
+        diag = {"min_body_wall_gap": {"value": 0.1 * dp, "t": 0.2},
+                "min_body_body_gap": {"value": 0.4 * dp, "t": 0.3},
                 "fluid_inside_bodies": {"end": 0, "max": 2}}
         res = result(summary(diag=diag))
         self.assertTrue(sm.check_floor(row, res)[0])
@@ -121,6 +124,15 @@ class Checks(unittest.TestCase):
         out = sm.evaluate(row, res)
         self.assertFalse(out["passed"])
         self.assertAlmostEqual(out["min_gap_dp"], -0.6)
+        # Resting on the floor (reading dp/2) and touching (reading dp): 0 gaps.
+        touch = {"min_body_wall_gap": {"value": 0.5 * dp, "t": 0.2},
+                 "min_body_body_gap": {"value": 1.0 * dp, "t": 0.3},
+                 "fluid_inside_bodies": {"end": 0, "max": 0}}
+        res = result(summary(diag=touch))
+        self.assertTrue(sm.check_overlap(row, res)[0])
+        self.assertAlmostEqual(sm.evaluate(row, res)["min_gap_dp"], 0.0)
+        through = dict(touch, min_body_wall_gap={"value": -0.05 * dp, "t": 0.2})
+        self.assertFalse(sm.check_floor(row, result(summary(diag=through)))[0])
         self.assertEqual((out["inside_end"], out["inside_max"]), (0, 2))
 
     def test_removed_must_match_the_mass(self):
