@@ -20,8 +20,7 @@ nlohmann::ordered_json point_json(const Vec<Dim>& p) {
 
 template <int Dim>
 RunDiagnostics<Dim>::RunDiagnostics(Real rho0, Real dp, const Vec<Dim>& gravity,
-                                    const Vec<Dim>& tank_lo, const Vec<Dim>& tank_hi,
-                                    bool open_top)
+                                    const Vec<Dim>& tank_lo, const Vec<Dim>& tank_hi, bool open_top)
     : rho0_(rho0), dp_(dp), g_(gravity), lo_(tank_lo), hi_(tank_hi), open_top_(open_top) {
   wall_gap_.value = kInf;
   body_gap_.value = kInf;
@@ -40,8 +39,7 @@ void RunDiagnostics<Dim>::observe(Real t, const ParticleSet<Dim>& ps) {
     // Kinetic plus potential energy, the potential from the tank floor.
     energy += ps.mass[i] * (0.5 * v.squaredNorm() - g_.dot(x - lo_));
     const Real dev = std::abs(rho / rho0_ - 1.0);
-    if (!density_.seen || dev > density_.value)
-      density_ = Extreme{dev, t, x, ps.id[i], true};
+    if (!density_.seen || dev > density_.value) density_ = Extreme{dev, t, x, ps.id[i], true};
   }
   if (!started_) {
     started_ = true;
@@ -77,8 +75,7 @@ std::vector<char> RunDiagnostics<Dim>::outer_layer(const ParticleSet<Dim>& ps,
 
 template <int Dim>
 void RunDiagnostics<Dim>::plane_distances(const Vec<Dim>& p, int skip_body,
-                                          const ParticleSet<Dim>& ps,
-                                          const NeighborGrid<Dim>& grid,
+                                          const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
                                           const std::vector<char>& outer, Real dp,
                                           std::vector<Real>& d, std::vector<char>& under) {
   std::fill(d.begin(), d.end(), -kInf);
@@ -115,8 +112,7 @@ int RunDiagnostics<Dim>::fluid_inside_bodies(const ParticleSet<Dim>& ps,
 }
 
 template <int Dim>
-Real RunDiagnostics<Dim>::body_body_gap(const ParticleSet<Dim>& ps,
-                                        const NeighborGrid<Dim>& grid,
+Real RunDiagnostics<Dim>::body_body_gap(const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
                                         const std::vector<char>& outer, Real dp) {
   Real gap = kInf;
   std::vector<Real> d;
@@ -172,17 +168,14 @@ nlohmann::ordered_json RunDiagnostics<Dim>::to_json() const {
   j["fluid_mass"] = {{"start", mass0_},
                      {"end", mass_},
                      {"relative_change", mass0_ > 0 ? (mass_ - mass0_) / mass0_ : 0.0}};
-  j["fluid_energy"] = {{"start", energy0_},
-                       {"end", energy_},
-                       {"min", energy_min_},
-                       {"max", energy_max_}};
+  j["fluid_energy"] = {
+      {"start", energy0_}, {"end", energy_}, {"min", energy_min_}, {"max", energy_max_}};
   auto gap = [](const Extreme& e) {
     return e.seen ? nlohmann::ordered_json{{"value", e.value}, {"t", e.t}}
                   : nlohmann::ordered_json(nullptr);
   };
-  j["fluid_inside_bodies"] = {{"end", inside_end_},
-                              {"max", static_cast<int>(inside_max_.value)},
-                              {"t_max", inside_max_.t}};
+  j["fluid_inside_bodies"] = {
+      {"end", inside_end_}, {"max", static_cast<int>(inside_max_.value)}, {"t_max", inside_max_.t}};
   j["min_body_wall_gap"] = gap(wall_gap_);
   j["min_body_body_gap"] = gap(body_gap_);
   return j;

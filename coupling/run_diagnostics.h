@@ -72,7 +72,7 @@ class RunDiagnostics {
   bool started_ = false;
   Real t0_ = 0, t_last_ = 0;
   Real mass0_ = 0, mass_ = 0, energy0_ = 0, energy_ = 0, energy_min_ = 0, energy_max_ = 0;
-  Extreme density_;  // largest |rho/rho0 - 1|
+  Extreme density_;          // largest |rho/rho0 - 1|
   std::vector<char> outer_;  // outer_layer(), found at the first observe_bodies()
   int inside_end_ = 0;
   Extreme inside_max_, wall_gap_, body_gap_;

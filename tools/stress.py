@@ -224,6 +224,15 @@ another body; *removed*: fluid particles that left the domain;
 system: the machine is shared, so CPU time is the cost of a row)."""
 
 
+MARKS = {"pass": ("o", "tab:green", "passed"),
+         "check": ("^", "tab:orange", "survived, a check failed"),
+         "fail": ("x", "tab:red", "unstable: the run failed")}
+
+
+def verdict(r):
+    return "pass" if r["passed"] else ("check" if r["survived"] else "fail")
+
+
 def plot_maps(results, rows, report):
     """The PNG maps; returns their file names."""
     import matplotlib
@@ -244,14 +253,13 @@ def plot_maps(results, rows, report):
     }
     for key, pts in sorted(maps.items()):
         xl, yl, title = labels[key]
-        fig, axes = plt.subplots(1, 2, figsize=(9, 3.8), sharey=True)
+        fig, axes = plt.subplots(1, 2, figsize=(11, 3.8), sharey=True)
         for ax, preset in zip(axes, stress_scenes.PRESETS):
             for row, r in pts:
                 if row.preset != preset:
                     continue
                 _, x, y = row.map_point
-                ax.scatter([x], [y], marker="o" if r["passed"] else "x", s=70,
-                           c="tab:green" if r["passed"] else "tab:red")
+                ax.scatter([x], [y], marker=MARKS[verdict(r)][0], s=70, c=MARKS[verdict(r)][1])
             ax.set_title("%s (%s)" % (title, preset), fontsize=9)
             ax.set_xlabel(xl)
             ax.set_xscale("log")
@@ -264,9 +272,9 @@ def plot_maps(results, rows, report):
                 ax.set_xticklabels(["5", "10", "20"])
             ax.grid(alpha=0.3)
         axes[0].set_ylabel(yl)
-        axes[0].scatter([], [], marker="o", c="tab:green", label="stable (passed)")
-        axes[0].scatter([], [], marker="x", c="tab:red", label="unstable or failed a check")
-        axes[0].legend(fontsize=8, loc="best")
+        for key_, (m, c, label) in MARKS.items():
+            axes[1].scatter([], [], marker=m, c=c, label=label)
+        axes[1].legend(fontsize=8, loc="center left", bbox_to_anchor=(1.02, 0.5))
         fig.tight_layout()
         name = "map_%s.png" % key
         fig.savefig(report / name, dpi=90)
@@ -293,6 +301,15 @@ def write_report(results, rows, report, args, total_wall):
                  "" if args.jobs == 1 else "s"),
              "Every scene is in `%s/`; each row's command reproduces it." % scene_dir, "",
              RESOLUTIONS, "", COLUMNS, ""]
+    failed = [r for r in results if not r["passed"]]
+    if failed:
+        lines += ["## Rows that fail", "",
+                  "| row | why (the run's message, or the checks outside their thresholds) |",
+                  "|---|---|"]
+        for r in failed:
+            why = r["why"] or "; ".join(t for _, ok, t in r["checks"] if not ok)
+            lines.append("| %s | %s |" % (r["name"], why.replace("|", "/")))
+        lines.append("")
     for f in maps:
         lines += ["![%s](%s)" % (f[:-4], f), ""]
     for item, title in ITEMS.items():

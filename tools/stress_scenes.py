@@ -309,7 +309,7 @@ def all_rows():
     """Every row; the short ones first, so that a matrix stopped early has
     most of its rows (the report orders them by item)."""
     rows = []
-    for item in (item8, item4, item3, item2, item5, item6, item7, item9, item1):
+    for item in (item2, item5, item8, item3, item7, item6, item4, item9, item1):
         for p in PRESETS:
             rows += item(p)
     return rows

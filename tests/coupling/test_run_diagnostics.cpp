@@ -119,7 +119,8 @@ TEST(RunDiagnostics, SignedGapsBetweenRingsAndToTheWalls) {
   // line of centres; elsewhere less), up to the spacing of the rings.
   add_ring(ps, Vec<2>(0.49, 0.2), 0.1, 1);
   const auto g = grid_on(ps);
-  const Real gap = RunDiagnostics<2>::body_body_gap(ps, g, RunDiagnostics<2>::outer_layer(ps, g, dp), dp);
+  const Real gap =
+      RunDiagnostics<2>::body_body_gap(ps, g, RunDiagnostics<2>::outer_layer(ps, g, dp), dp);
   EXPECT_LT(gap, -0.006);
   EXPECT_GT(gap, -0.012);
   // Centres 0.22 apart: a gap of 0.02 on the line of centres (within 2 h).
@@ -127,8 +128,8 @@ TEST(RunDiagnostics, SignedGapsBetweenRingsAndToTheWalls) {
   add_ring(apart, Vec<2>(0.3, 0.2), 0.1, 0);
   add_ring(apart, Vec<2>(0.52, 0.2), 0.1, 1);
   const auto ga = grid_on(apart);
-  const Real apart_gap =
-      RunDiagnostics<2>::body_body_gap(apart, ga, RunDiagnostics<2>::outer_layer(apart, ga, dp), dp);
+  const Real apart_gap = RunDiagnostics<2>::body_body_gap(
+      apart, ga, RunDiagnostics<2>::outer_layer(apart, ga, dp), dp);
   EXPECT_GT(apart_gap, 0.019);
   EXPECT_LT(apart_gap, 0.0205);
   // Lowest shell point 0.1 above the floor (the ring's particles miss the
@@ -149,7 +150,7 @@ TEST(RunDiagnostics, SignedGapsBetweenRingsAndToTheWalls) {
 TEST(RunDiagnostics, DensityMassAndEnergyFigures) {
   ParticleSet<2> ps;
   ps.add(Vec<2>(0.2, 0.1), Vec<2>(0, 0), 1000, 0.1, ParticleKind::Fluid);
-  ps.add(Vec<2>(0.4, 0.3), Vec<2>(2, 0), 1030, 0.1, ParticleKind::Fluid);  // id 1
+  ps.add(Vec<2>(0.4, 0.3), Vec<2>(2, 0), 1030, 0.1, ParticleKind::Fluid);   // id 1
   ps.add(Vec<2>(0.6, -0.01), Vec<2>(0, 0), 1500, 0.1, ParticleKind::Wall);  // not fluid
   auto d = diagnostics();
   d.observe(0.0, ps);
@@ -173,6 +174,22 @@ TEST(RunDiagnostics, DensityMassAndEnergyFigures) {
   // No bodies observed: no gaps.
   EXPECT_TRUE(j["min_body_wall_gap"].is_null());
   EXPECT_EQ(j["fluid_inside_bodies"]["max"].get<int>(), 0);
+}
+
+// A shell with a hole (a wedge's face without its particles near the
+// corner): fluid 1.15 dp beside the lone corner particle of the deck and 2 dp
+// under it is behind its plane but not under it: not inside; fluid 0.4 dp
+// beside it and 0.3 dp under is.
+TEST(RunDiagnostics, BehindALoneParticleBeyondTheShellIsNotInside) {
+  ParticleSet<2> ps;
+  for (int k = 0; k < 8; ++k)
+    ps.add(Vec<2>(0.31 + k * dp, 0.158), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Body, 0,
+           Vec<2>(0, 1));
+  ps.add(Vec<2>(0.31 - 0.0115, 0.138), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  ps.add(Vec<2>(0.31 - 0.004, 0.155), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  const auto g = grid_on(ps);
+  const auto outer = RunDiagnostics<2>::outer_layer(ps, g, dp);
+  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, g, outer, dp), 1);
 }
 
 }  // namespace
