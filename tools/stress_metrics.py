@@ -178,28 +178,44 @@ def check_equilibrium(row, res):
         % (dz / dp, dx / dp, creep / dp)
 
 
-# The outer layer of a body's shell lies dp/2 inside its surface (surface
-# placement, coupling/body_shell.cpp; lattice: 0-1 dp), so the surface of a
-# body is dp/2 beyond what summary.json's gaps measure from its shell
-# particles: to a tank face the surface gap is the reading - dp/2, between
-# two bodies the reading - dp.
-SHELL_DEPTH = 0.5
+# The outer layer of a body's shell lies dp/2 inside its surface with
+# shell.placement: surface (coupling/body_shell.cpp), so the surface is dp/2
+# beyond what summary.json's gaps measure from the shell particles. A
+# lattice shell's outer nodes lie 0-1 dp inside (on the surface for a box
+# on the lattice): its depth is taken as 0, so a lattice body's surface
+# may be up to a dp beyond the figure, never short of it.
+SHELL_DEPTH = {"surface": 0.5, "lattice": 0.0}
 
 
-def surface_gaps(diag, dp):
-    """(to a wall, to another body) between surfaces, in dp; None where the
-    run has no such figure."""
+def shell_depth(scene):
+    """The smallest outer-layer depth (in dp) of the scene's bodies, from the
+    resolved scene (each body's shell.placement)."""
+    depths = [SHELL_DEPTH.get(b.get("shell", {}).get("placement", "surface"), 0.0)
+              for b in scene.get("bodies", [])]
+    return min(depths) if depths else 0.0
+
+
+def surface_gaps(diag, dp, depth=0.5):
+    """(to a wall, to another body) between surfaces, in dp: the shell
+    readings less one outer-layer depth (wall) or two (body-body); None
+    where the run has no such figure."""
     w = diag.get("min_body_wall_gap")
     b = diag.get("min_body_body_gap")
-    return (w["value"] / dp - SHELL_DEPTH if w else None,
-            b["value"] / dp - 2 * SHELL_DEPTH if b else None)
+    return (w["value"] / dp - depth if w else None,
+            b["value"] / dp - 2 * depth if b else None)
+
+
+def gaps_of(row, res):
+    s = res["summary"]
+    return surface_gaps(s.get("diagnostics", {}), row.scene["fluid"]["dp"],
+                        shell_depth(s.get("scene") or row.scene))
 
 
 def check_floor(row, res):
     """No body through the floor or a wall: its lowest surface point (the
-    outer shell particles' smallest distance to the tank faces - dp/2)
-    >= -0.5 dp."""
-    wall, _ = surface_gaps(res["summary"].get("diagnostics", {}), row.scene["fluid"]["dp"])
+    outer shell particles' smallest distance to the tank faces less their
+    depth) >= -0.5 dp."""
+    wall, _ = gaps_of(row, res)
     if wall is None:
         return False, "no body-wall gap"
     return wall >= -0.5, "lowest surface point %.2f dp from a wall (limit -0.5)" % wall
@@ -217,8 +233,7 @@ def check_no_leak(row, res):
 def check_overlap(row, res):
     """Surfaces do not overlap by more than 0.5 dp (body-body), nor a body
     and a wall."""
-    gaps = [g for g in surface_gaps(res["summary"].get("diagnostics", {}),
-                                    row.scene["fluid"]["dp"]) if g is not None]
+    gaps = [g for g in gaps_of(row, res) if g is not None]
     if not gaps:
         return True, "no two solids within 2 h"
     m = min(gaps)
@@ -303,7 +318,7 @@ def evaluate(row, res):
     has_bodies = bool(row.scene.get("bodies"))
     out["inside_end"] = fi["end"] if fi and has_bodies else None
     out["inside_max"] = fi["max"] if fi and has_bodies else None
-    gaps = [g for g in surface_gaps(diag, dp) if g is not None]
+    gaps = [g for g in gaps_of(row, res) if g is not None]
     out["min_gap_dp"] = min(gaps) if gaps else None
     out["removed"] = s.get("particles", {}).get("removed")
     out["wall"] = res["wall"]

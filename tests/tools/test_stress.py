@@ -133,6 +133,13 @@ class Checks(unittest.TestCase):
         self.assertAlmostEqual(sm.evaluate(row, res)["min_gap_dp"], 0.0)
         through = dict(touch, min_body_wall_gap={"value": -0.05 * dp, "t": 0.2})
         self.assertFalse(sm.check_floor(row, result(summary(diag=through)))[0])
+        # A lattice shell's outer nodes count as on the surface: the reading
+        # is the gap (-0.4 dp passes, -0.6 fails).
+        lattice = {"bodies": [{"shell": {"placement": "lattice"}}] * 2}
+        diag = dict(touch, min_body_wall_gap={"value": -0.4 * dp, "t": 0.2})
+        self.assertTrue(sm.check_floor(row, result(summary(diag=diag, scene=lattice)))[0])
+        diag = dict(touch, min_body_wall_gap={"value": -0.6 * dp, "t": 0.2})
+        self.assertFalse(sm.check_floor(row, result(summary(diag=diag, scene=lattice)))[0])
         self.assertEqual((out["inside_end"], out["inside_max"]), (0, 2))
 
     def test_removed_must_match_the_mass(self):
