@@ -2,7 +2,7 @@
 """Stress suite: a matrix of deliberately hard scenes (issue #11, items 1-9).
 
   tools/stress.py [--quick] [--only PATTERN] [--floatsph BIN] [--work DIR]
-                  [--report DIR] [--jobs N] [--list]
+                  [--report DIR] [--jobs N] [--reuse] [--list]
 
 Every row is a generated scene (tools/stress_scenes.py), written as YAML
 into WORK/scenes (and, with --report, DIR/scenes), run with
@@ -86,7 +86,32 @@ def kill_group(pid):
         pass
 
 
-def run_row(row, floatsph, work):
+def read_back(row, out, rc, err, wall, cpu):
+    try:
+        summary = json.loads((out / "summary.json").read_text())
+    except (OSError, ValueError):
+        summary = {}
+    res = {"rc": rc, "summary": summary, "stderr": err,
+           "probes": stress_metrics.read_csv(out / "probes.csv"),
+           "bodies": stress_metrics.read_csv(out / "bodies.csv"), "wall": wall, "cpu": cpu}
+    return stress_metrics.evaluate(row, res)
+
+
+def reuse_row(row, work):
+    """The figures of a run already in WORK/runs/NAME (--reuse), or None."""
+    out = work / "runs" / row.name
+    try:
+        run = json.loads((out / "stress_run.json").read_text())
+    except (OSError, ValueError):
+        return None
+    return read_back(row, out, run["rc"], run["stderr"], run["wall"], run["cpu"])
+
+
+def run_row(row, floatsph, work, reuse=False):
+    if reuse:
+        r = reuse_row(row, work)
+        if r is not None:
+            return r
     scene = work / "scenes" / (row.name + ".yaml")
     out = work / "runs" / row.name
     if out.exists():
@@ -109,15 +134,11 @@ def run_row(row, floatsph, work):
         err = err_file.read()
     wall = time.monotonic() - t0
     cpu = usage.ru_utime + usage.ru_stime
-    try:
-        summary = json.loads((out / "summary.json").read_text())
-    except (OSError, ValueError):
-        summary = {}
-    res = {"rc": rc, "summary": summary, "stderr": err.decode("utf-8", "replace"),
-           "probes": stress_metrics.read_csv(out / "probes.csv"),
-           "bodies": stress_metrics.read_csv(out / "bodies.csv"), "wall": wall,
-           "cpu": cpu}
-    return stress_metrics.evaluate(row, res)
+    err = err.decode("utf-8", "replace")
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "stress_run.json").write_text(json.dumps(
+        {"rc": rc, "stderr": err[-4000:], "wall": wall, "cpu": cpu}))
+    return read_back(row, out, rc, err, wall, cpu)
 
 
 def shown_dir(path):
@@ -178,8 +199,8 @@ cores at one thread per run): item 1 2D dp = 0.02 m (water 0.2 m deep,
 10 particles), 3D dp = 0.04 m (0.24 m, 6 particles), box 0.12 x 0.08 m at
 dp = 0.02; item 2 dp = 0.02 m, cylinder D = 0.12 m (6 particles across) in
 a 0.6 m x 0.45 m tank, 0.4 s; item 3 dp = 0.02 m, cylinder D = 0.12 m,
-wedge breadth 0.24 m, water 0.3 m; item 4 dp = 0.02 m, D = 0.12 m, water
-0.4 m; item 5 dp = 0.015 m, a 0.3 m x 0.3 m column, 0.8 s, v_max =
+wedge breadth 0.24 m, water 0.3 m; item 4 the study's exit geometry (D = 0.5 m,
+water 1.5 m, tank 4 m) at dp = 0.05 m; item 5 dp = 0.015 m, a 0.3 m x 0.3 m column, 0.8 s, v_max =
 sqrt(2 g 0.3) = 2.43 m/s; item 6 dp = 0.02 m; item 7 dp = 0.02 m;
 item 8 dp = 0.02 m; item 9 dp = 0.015 m, tank 0.6 m, water 0.15 m,
 piston amplitude 4 mm at the first sloshing period, 20 s."""
@@ -194,12 +215,23 @@ time); *Δm/m*: `diagnostics.fluid_mass.relative_change`; *energy drift*:
 (E_end − E_start)/E_start of fluid (diagnostics.fluid_energy) plus bodies
 (bodies.csv), potential energy from the tank floor, for closed systems
 only (no prescribed body, nothing removed); *fluid in body*: fluid
-particles behind the nearest shell particle's normal, at the end / the
-most at any probe time; *min gap*: the smallest signed distance from a
-shell particle to the tank faces or another body's shell (negative:
-through it), in dp; *removed*: fluid particles that left the domain;
+particles behind a body's outer shell layer (at least dp/2 inside its
+surface), at the end / the most at any probe time; *min gap*: the smallest
+gap between surfaces (a body and the tank faces: the outer shell layer's
+distance − d; two bodies: − 2d; d = dp/2 for surface shells, 0 for lattice
+shells, whose outer nodes lie 0–1 dp inside), in dp, negative through a
+wall or into another body; *removed*: fluid particles that left the domain;
 *wall / cpu*: seconds of wall time and of the run's own CPU time (user +
 system: the machine is shared, so CPU time is the cost of a row)."""
+
+
+MARKS = {"pass": ("o", "tab:green", "passed"),
+         "check": ("^", "tab:orange", "survived, a check failed"),
+         "fail": ("x", "tab:red", "unstable: the run failed")}
+
+
+def verdict(r):
+    return "pass" if r["passed"] else ("check" if r["survived"] else "fail")
 
 
 def plot_maps(results, rows, report):
@@ -222,14 +254,13 @@ def plot_maps(results, rows, report):
     }
     for key, pts in sorted(maps.items()):
         xl, yl, title = labels[key]
-        fig, axes = plt.subplots(1, 2, figsize=(9, 3.8), sharey=True)
+        fig, axes = plt.subplots(1, 2, figsize=(11, 3.8), sharey=True)
         for ax, preset in zip(axes, stress_scenes.PRESETS):
             for row, r in pts:
                 if row.preset != preset:
                     continue
                 _, x, y = row.map_point
-                ax.scatter([x], [y], marker="o" if r["passed"] else "x", s=70,
-                           c="tab:green" if r["passed"] else "tab:red")
+                ax.scatter([x], [y], marker=MARKS[verdict(r)][0], s=70, c=MARKS[verdict(r)][1])
             ax.set_title("%s (%s)" % (title, preset), fontsize=9)
             ax.set_xlabel(xl)
             ax.set_xscale("log")
@@ -237,14 +268,17 @@ def plot_maps(results, rows, report):
                 ax.set_yscale("log")
                 ax.set_xticks([1, 5, 10, 20])
                 ax.set_xticklabels(["1", "5", "10", "20"])
+                ax.set_yticks([0.05, 0.1, 0.25, 0.5])
+                ax.set_yticklabels(["0.05", "0.1", "0.25", "0.5"])
+                ax.minorticks_off()
             else:
                 ax.set_xticks([5, 10, 20])
                 ax.set_xticklabels(["5", "10", "20"])
             ax.grid(alpha=0.3)
         axes[0].set_ylabel(yl)
-        axes[0].scatter([], [], marker="o", c="tab:green", label="stable (passed)")
-        axes[0].scatter([], [], marker="x", c="tab:red", label="unstable or failed a check")
-        axes[0].legend(fontsize=8, loc="best")
+        for key_, (m, c, label) in MARKS.items():
+            axes[1].scatter([], [], marker=m, c=c, label=label)
+        axes[1].legend(fontsize=8, loc="center left", bbox_to_anchor=(1.02, 0.5))
         fig.tight_layout()
         name = "map_%s.png" % key
         fig.savefig(report / name, dpi=90)
@@ -262,15 +296,31 @@ def write_report(results, rows, report, args, total_wall):
     modern = [r for r in results if r["preset"] == "modern"]
     lines = ["# Stability map: the stress suite (issue #11)", "",
              "Generated by `tools/stress.py%s` on %s (%d rows, %d passed; modern %d/%d; "
-             "%.0f s of wall time and %.0f s of CPU time in all, %d job%s)." % (
+             "%.0f s of wall time and %.0f s of CPU time in the runs, %d job%s)." % (
                  (" --quick" if args.quick else "") +
-                 (" --only '%s'" % args.only if args.only else ""),
+                 ((" --only '%s'" % args.only if len(args.only) < 80 else
+                   " --only (%d rows)" % len(results)) if args.only else "") +
+                 (" --reuse" if args.reuse else ""),
                  datetime.date.today().isoformat(), len(results), n_pass,
-                 sum(r["passed"] for r in modern), len(modern), total_wall,
+                 sum(r["passed"] for r in modern), len(modern),
+                 sum(r["wall"] or 0.0 for r in results),
                  sum(r["cpu"] or 0.0 for r in results), args.jobs,
                  "" if args.jobs == 1 else "s"),
-             "Every scene is in `%s/`; each row's command reproduces it." % scene_dir, "",
+             "Every scene is in `%s/`; each row's command reproduces it." % scene_dir, ""]
+    missing = [r.name for r in stress_scenes.all_rows() if r.name not in by_name]
+    if missing:
+        lines += ["Not in this report (not run): %s." % ", ".join(missing), ""]
+    lines += [
              RESOLUTIONS, "", COLUMNS, ""]
+    failed = [r for r in results if not r["passed"]]
+    if failed:
+        lines += ["## Rows that fail", "",
+                  "| row | why (the run's message, or the checks outside their thresholds) |",
+                  "|---|---|"]
+        for r in failed:
+            why = r["why"] or "; ".join(t for _, ok, t in r["checks"] if not ok)
+            lines.append("| %s | %s |" % (r["name"], why.replace("|", "/")))
+        lines.append("")
     for f in maps:
         lines += ["![%s](%s)" % (f[:-4], f), ""]
     for item, title in ITEMS.items():
@@ -311,6 +361,9 @@ def main(argv=None):
                     help="write DIR/STABILITY.md, the maps and DIR/scenes/*.yaml")
     ap.add_argument("--jobs", type=int, default=1, metavar="N",
                     help="runs at once, each on one thread (default 1)")
+    ap.add_argument("--reuse", action="store_true",
+                    help="read back the rows already run in WORK/runs (their figures, "
+                    "wall and CPU time) instead of running them again")
     ap.add_argument("--list", action="store_true", help="list the rows and exit")
     args = ap.parse_args(argv)
     if args.jobs < 1:
@@ -343,7 +396,7 @@ def main(argv=None):
     t0 = time.monotonic()
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = {pool.submit(run_row, row, floatsph, work): row for row in rows}
+        futures = {pool.submit(run_row, row, floatsph, work, args.reuse): row for row in rows}
         for fut in concurrent.futures.as_completed(futures):
             row = futures[fut]
             r = fut.result()
@@ -355,6 +408,10 @@ def main(argv=None):
                 ("  | " + r["why"]) if r["why"] else ""), flush=True)
             if not r["passed"]:
                 print("     reproduce: %s" % command_for(row, scene_dir), flush=True)
+            if report and len(results) % 10 == 0 and len(results) < len(rows):
+                # A report of the rows so far: a matrix stopped early keeps them.
+                write_report([results[x.name] for x in rows if x.name in results], rows, report,
+                             args, time.monotonic() - t0)
     total = time.monotonic() - t0
     ordered = [results[r.name] for r in rows]
     if report:
