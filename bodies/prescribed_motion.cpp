@@ -19,17 +19,36 @@ PrescribedMotion PrescribedMotion::constant_velocity(const Vec3& velocity,
 }
 
 PrescribedMotion PrescribedMotion::sinusoid(const Vec3& amplitude, Real period, Real phase_rad,
-                                            const Vec3& angular_velocity) {
+                                            const Vec3& angular_velocity, Real ramp) {
   if (!(period > 0) || !std::isfinite(period)) {
     throw std::invalid_argument("sinusoid motion: period must be positive");
+  }
+  if (!(ramp >= 0) || !std::isfinite(ramp)) {
+    throw std::invalid_argument("sinusoid motion: ramp must be >= 0");
   }
   PrescribedMotion m;
   m.kind_ = Kind::Sinusoid;
   m.amplitude_ = amplitude;
   m.period_ = period;
   m.phase_ = phase_rad;
+  m.ramp_ = ramp;
   m.angular_velocity_ = angular_velocity;
   return m;
+}
+
+void PrescribedMotion::ramp_factor(Real t, Real& r, Real& dr, Real& ddr) const {
+  if (!(ramp_ > 0) || t >= ramp_) {
+    r = 1, dr = 0, ddr = 0;
+    return;
+  }
+  if (t <= 0) {
+    r = 0, dr = 0, ddr = 0;
+    return;
+  }
+  const Real a = std::numbers::pi / ramp_;
+  r = 0.5 * (1 - std::cos(a * t));
+  dr = 0.5 * a * std::sin(a * t);
+  ddr = 0.5 * a * a * std::cos(a * t);
 }
 
 PrescribedMotion PrescribedMotion::velocity_table(std::vector<Real> times,
@@ -88,8 +107,11 @@ Vec3 PrescribedMotion::displacement(Real t) const {
   switch (kind_) {
     case Kind::ConstantVelocity:
       return velocity_ * t;
-    case Kind::Sinusoid:
-      return amplitude_ * std::sin(2.0 * std::numbers::pi * t / period_ + phase_);
+    case Kind::Sinusoid: {
+      Real r, dr, ddr;
+      ramp_factor(t, r, dr, ddr);
+      return amplitude_ * (r * std::sin(2.0 * std::numbers::pi * t / period_ + phase_));
+    }
     case Kind::VelocityTable:
       return table_integral(t) - table_integral(0.0);
   }
@@ -102,7 +124,9 @@ Vec3 PrescribedMotion::velocity(Real t) const {
       return velocity_;
     case Kind::Sinusoid: {
       const Real w = 2.0 * std::numbers::pi / period_;
-      return amplitude_ * (w * std::cos(w * t + phase_));
+      Real r, dr, ddr;
+      ramp_factor(t, r, dr, ddr);
+      return amplitude_ * (r * w * std::cos(w * t + phase_) + dr * std::sin(w * t + phase_));
     }
     case Kind::VelocityTable: {
       const std::size_t n = times_.size();
@@ -122,7 +146,10 @@ Vec3 PrescribedMotion::acceleration(Real t) const {
       return Vec3::Zero();
     case Kind::Sinusoid: {
       const Real w = 2.0 * std::numbers::pi / period_;
-      return amplitude_ * (-w * w * std::sin(w * t + phase_));
+      Real r, dr, ddr;
+      ramp_factor(t, r, dr, ddr);
+      const Real s = std::sin(w * t + phase_), c = std::cos(w * t + phase_);
+      return amplitude_ * ((ddr - r * w * w) * s + 2 * dr * w * c);
     }
     case Kind::VelocityTable: {
       const std::size_t n = times_.size();

@@ -29,9 +29,11 @@ class PrescribedMotion {
   // displacement = v t.
   static PrescribedMotion constant_velocity(const Vec3& velocity,
                                             const Vec3& angular_velocity = Vec3::Zero());
-  // displacement = A sin(2 pi t / T + phase).
+  // displacement = r(t) A sin(2 pi t / T + phase), r = (1 - cos(pi t / ramp)) / 2
+  // until t = ramp, then 1 (ramp = 0: no ramp), so that a ramped body starts at
+  // rest and without a jump in acceleration.
   static PrescribedMotion sinusoid(const Vec3& amplitude, Real period, Real phase_rad,
-                                   const Vec3& angular_velocity = Vec3::Zero());
+                                   const Vec3& angular_velocity = Vec3::Zero(), Real ramp = 0);
   // Velocity linearly interpolated between (times[i], velocities[i]) (times
   // strictly increasing), held at the end values outside the table;
   // displacement is its exact integral from t = 0.
@@ -57,6 +59,7 @@ class PrescribedMotion {
   const Vec3& amplitude() const { return amplitude_; }
   Real period() const { return period_; }
   Real phase() const { return phase_; }
+  Real ramp() const { return ramp_; }
   const std::vector<Real>& times() const { return times_; }
   const std::vector<Vec3>& velocities() const { return velocities_; }
   // The paddle's drive (nullptr: not a paddle) and layout.
@@ -67,12 +70,15 @@ class PrescribedMotion {
   // Integral of the tabulated velocity from times_[0] to t.
   Vec3 table_integral(Real t) const;
   std::size_t segment(Real t) const;  // i with times_[i] <= t < times_[i+1]
+  // The sinusoid's ramp factor r(t) and its first two time derivatives.
+  void ramp_factor(Real t, Real& r, Real& dr, Real& ddr) const;
 
   Kind kind_ = Kind::ConstantVelocity;
   Vec3 velocity_ = Vec3::Zero();
   Vec3 amplitude_ = Vec3::Zero();
   Real period_ = 1;
   Real phase_ = 0;
+  Real ramp_ = 0;
   std::vector<Real> times_;
   std::vector<Vec3> velocities_;
   std::vector<Vec3> integrals_;  // table_integral at each times_[i]

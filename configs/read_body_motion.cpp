@@ -70,7 +70,7 @@ Mat3 read_inertia(const Field& field, int dimension) {
 }
 
 PrescribedMotionConfig read_prescribed(const Field& field, int dimension) {
-  MapReader m(field, {"type", "amplitude", "period", "phase", "table"});
+  MapReader m(field, {"type", "amplitude", "period", "phase", "ramp", "table"});
   PrescribedMotionConfig p;
   p.type = m.choice("type", PrescribedKind::ConstantVelocity);
   switch (p.type) {
@@ -78,12 +78,17 @@ PrescribedMotionConfig read_prescribed(const Field& field, int dimension) {
       m.only({"type"}, "a constant prescribed motion (it uses the body's velocity)");
       break;
     case PrescribedKind::Sinusoid: {
-      m.only({"type", "amplitude", "period", "phase"}, "a sinusoid prescribed motion");
+      m.only({"type", "amplitude", "period", "phase", "ramp"}, "a sinusoid prescribed motion");
       p.amplitude = m.required("amplitude").point(dimension);
       const Field period = m.required("period");
       p.period = period.real();
       period.require(p.period > 0, "must be > 0");
       p.phase = m.real("phase", 0);
+      if (m.has("ramp")) {
+        const Field ramp = m.at("ramp");
+        p.ramp = ramp.real();
+        ramp.require(p.ramp >= 0, "must be >= 0");
+      }
       break;
     }
     case PrescribedKind::VelocityTable: {

@@ -139,7 +139,8 @@ struct VelocitySample {
 // The centre of mass moves as below; the body turns at the constant
 // BodyConfig::angular_velocity in every case.
 // constant: velocity = BodyConfig::velocity.
-// sinusoid: displacement from `position` = amplitude * sin(2 pi t / period + phase)
+// sinusoid: displacement from `position` = r(t) amplitude * sin(2 pi t / period + phase),
+//   r = (1 - cos(pi t / ramp)) / 2 until t = ramp, then 1 (ramp 0: r = 1)
 //   (BodyConfig::velocity is zero: the loader refuses one).
 // table: velocity from `table` (BodyConfig::velocity is zero).
 struct PrescribedMotionConfig {
@@ -147,6 +148,7 @@ struct PrescribedMotionConfig {
   Vec3 amplitude = Vec3::Zero();  // m
   Real period = 0;                // s
   Real phase = 0;                 // rad
+  Real ramp = 0;                  // s
   std::vector<VelocitySample> table;
 };
 

@@ -74,7 +74,9 @@ Real largest_start_speed(const SceneConfig& scene) {
     Real v = body.velocity.norm() + body.angular_velocity.norm() * reach;
     const auto& p = body.prescribed;
     if (body.motion == MotionKind::Prescribed && p.type == PrescribedKind::Sinusoid) {
-      v += 2 * std::numbers::pi_v<Real> / p.period * p.amplitude.norm();
+      // The ramp adds at most A r' <= A pi / (2 ramp) to A omega.
+      const Real w = 2 * std::numbers::pi_v<Real> / p.period;
+      v += (w + (p.ramp > 0 ? std::numbers::pi_v<Real> / (2 * p.ramp) : 0)) * p.amplitude.norm();
     }
     if (body.motion == MotionKind::Prescribed && p.type == PrescribedKind::VelocityTable) {
       for (const auto& row : p.table)

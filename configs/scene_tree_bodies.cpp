@@ -53,6 +53,7 @@ SceneJson prescribed_tree(const PrescribedMotionConfig& p, const Ctx& c) {
       out["amplitude"] = vec(p.amplitude, c);
       out["period"] = num(p.period);
       out["phase"] = num(p.phase);
+      out["ramp"] = num(p.ramp);
       break;
     case PrescribedKind::VelocityTable: {
       SceneJson rows = SceneJson::array();

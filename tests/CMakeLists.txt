@@ -42,6 +42,15 @@ if(FLOATSPH_PYTHON3)
   endforeach()
   add_test(NAME WaveAnalysis.Records
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_wave_analysis.py)
+  # tools/radiation_sph.py: the fit on synthetic records, and a coarse forced-heave
+  # SPH run (configs/radiation_box_2d.yaml, dp 0.02) against the BEM's a33 and b33.
+  add_test(NAME RadiationSPH.Fit
+           COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_radiation_sph.py Fit)
+  add_test(NAME RadiationSPH.ForcedHeaveCoarse
+           COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_radiation_sph.py
+                   ForcedHeaveCoarse)
+  set_tests_properties(RadiationSPH.Fit RadiationSPH.ForcedHeaveCoarse PROPERTIES ENVIRONMENT
+                       "FLOATSPH_BINARY=$<TARGET_FILE:floatsph>;OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
   add_test(NAME ValidationReport.NoAbsolutePaths
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_report_paths.py)
   # tools/fuzz.py: random valid scenes finish or exit 1 with a message and

@@ -40,6 +40,31 @@ TEST(PrescribedMotion, Sinusoid) {
   EXPECT_THROW(PrescribedMotion::sinusoid(a, 0.0, 0.0), std::invalid_argument);
 }
 
+TEST(PrescribedMotion, RampedSinusoidStartsAtRestAndReachesTheSinusoid) {
+  const Vec3 a(0, 0, 0.01);
+  const Real period = 0.6, phase = 0.3, ramp = 1.2;
+  const auto m = PrescribedMotion::sinusoid(a, period, phase, Vec3::Zero(), ramp);
+  const auto full = PrescribedMotion::sinusoid(a, period, phase);
+  // At rest at t = 0 (no jump in position, velocity or acceleration)...
+  expect_vec(m.displacement(0), Vec3::Zero());
+  expect_vec(m.velocity(0), Vec3::Zero());
+  expect_vec(m.acceleration(0), Vec3::Zero(), 1e-12);
+  // ...half way up the ramp r = 1/2, and the plain sinusoid after it.
+  expect_vec(m.displacement(0.6), 0.5 * full.displacement(0.6));
+  for (Real t : {1.2, 1.5, 3.1}) {
+    expect_vec(m.displacement(t), full.displacement(t));
+    expect_vec(m.velocity(t), full.velocity(t));
+    expect_vec(m.acceleration(t), full.acceleration(t), 1e-10);
+  }
+  // Velocity and acceleration are the derivatives on the ramp (central differences).
+  const Real e = 1e-5;
+  for (Real t : {0.05, 0.37, 0.9, 1.19}) {
+    expect_vec(m.velocity(t), (m.displacement(t + e) - m.displacement(t - e)) / (2 * e), 1e-8);
+    expect_vec(m.acceleration(t), (m.velocity(t + e) - m.velocity(t - e)) / (2 * e), 1e-6);
+  }
+  EXPECT_THROW(PrescribedMotion::sinusoid(a, period, 0, Vec3::Zero(), -1), std::invalid_argument);
+}
+
 TEST(PrescribedMotion, VelocityTableIntegratesExactly) {
   // v_z: 0 at t=0.1, -4 at t=0.3, -4 at t=0.5, -1 at t=0.6; held outside.
   const auto m = PrescribedMotion::velocity_table(

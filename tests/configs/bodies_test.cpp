@@ -104,7 +104,7 @@ TEST(Bodies, PrescribedMotions) {
        "motion: prescribed, velocity: [0, 1]},"
        "{name: b, shape: {type: circle, radius: 0.1}, position: [2.5, 1], density: 1000, "
        "motion: prescribed, prescribed: {type: sinusoid, amplitude: [0.1, 0], period: 2, phase: "
-       "0.5}},"
+       "0.5, ramp: 3}},"
        "{name: c, shape: {type: circle, radius: 0.1}, position: [3.5, 1], density: 1000, "
        "motion: prescribed, angular_velocity: 0.5, prescribed: {type: table, table: [[0, 0, -2], "
        "[1, 0, -1]]}}]"});
@@ -114,6 +114,8 @@ TEST(Bodies, PrescribedMotions) {
   EXPECT_EQ(s.bodies[1].prescribed.amplitude, Vec3(0.1, 0, 0));
   EXPECT_DOUBLE_EQ(s.bodies[1].prescribed.period, 2);
   EXPECT_DOUBLE_EQ(s.bodies[1].prescribed.phase, 0.5);
+  EXPECT_DOUBLE_EQ(s.bodies[1].prescribed.ramp, 3);
+  EXPECT_DOUBLE_EQ(s.bodies[0].prescribed.ramp, 0);
   const auto& table = s.bodies[2].prescribed.table;
   ASSERT_EQ(table.size(), 2u);
   EXPECT_EQ(table[0].velocity, Vec3(0, 0, -2));
@@ -130,6 +132,12 @@ TEST(BodyErrors, PrescribedVelocityComesFromTheMotion) {
   EXPECT_CONTAINS(
       load_error(kMinimal2d, {body + "{type: sinusoid, amplitude: [0, 0.1], period: 1}}]"}).what(),
       "bodies[0].velocity: comes from the sinusoid's amplitude and period");
+  EXPECT_CONTAINS(load_error(kMinimal2d, {"bodies=[{shape: {type: circle, radius: 0.1}, position: "
+                                          "[2, 1], density: 1000, motion: prescribed, prescribed: "
+                                          "{type: sinusoid, amplitude: [0, 0.1], period: 1, "
+                                          "ramp: -1}}]"})
+                      .what(),
+                  "bodies[0].prescribed.ramp: must be >= 0");
   EXPECT_CONTAINS(load_error(kMinimal2d, {body + "{type: table, table: [[0, 0, 1, 3]]}}]"}).what(),
                   "bodies[0].prescribed.table[0]: expected a row [t, vx, vz] (got [0, 0, 1, 3])");
   EXPECT_CONTAINS(

@@ -1,0 +1,94 @@
+"""Heave added mass and damping from a forced-heave run (tools/radiation_sph.py):
+the fit on synthetic records (Fit), and a coarse SPH run of
+configs/radiation_box_2d.yaml against the boundary-element solution
+(ForcedHeaveCoarse; needs the floatsph binary in $FLOATSPH_BINARY)."""
+import math
+import os
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
+import radiation_sph  # noqa: E402
+from floatsph_validation import radiation_fit as rf  # noqa: E402
+from floatsph_validation import runner  # noqa: E402
+
+
+def forced_record(a33, b33, c33, f0, za, period, ramp, noise=0.0, seed=1):
+    """z = r(t) za sin(wt) and the linear force on it, F = f0 - c33 z - a33 z'' - b33 z',
+    plus a second harmonic and optional white noise."""
+    w = 2 * math.pi / period
+    t = np.arange(0.0, 8 * period, period / 50)
+    tt = np.minimum(t, ramp)
+    r = 0.5 * (1 - np.cos(math.pi * tt / ramp))
+    dr = np.where(t < ramp, 0.5 * math.pi / ramp * np.sin(math.pi * tt / ramp), 0.0)
+    ddr = np.where(t < ramp, 0.5 * (math.pi / ramp) ** 2 * np.cos(math.pi * tt / ramp), 0.0)
+    s, c = np.sin(w * t), np.cos(w * t)
+    z = za * r * s
+    v = za * (dr * s + r * w * c)
+    acc = za * ((ddr - r * w * w) * s + 2 * dr * w * c)
+    f = f0 - c33 * z - a33 * acc - b33 * v + 0.1 * c33 * za * np.cos(2 * w * t + 0.3)
+    if noise:
+        f = f + np.random.default_rng(seed).normal(0.0, noise, t.size)
+    return t, z, f
+
+
+class Fit(unittest.TestCase):
+    def test_whole_periods_end_at_the_last_sample(self):
+        t = np.arange(0, 5.0001, 0.01)
+        t0, t1 = rf.whole_periods(t, 0.6, 1.9)
+        self.assertAlmostEqual(t1, 5.0)
+        self.assertAlmostEqual(t0, 5.0 - 5 * 0.6)
+        with self.assertRaises(ValueError):
+            rf.whole_periods(t, 0.6, 4.5)
+
+    def test_exact_coefficients_from_a_linear_record(self):
+        period, ramp = 0.6344, 1.2688
+        t, z, f = forced_record(17.9, 36.6, 1962.0, 196.2, 0.01, period, ramp)
+        t0, t1 = rf.whole_periods(t, period, ramp + period)
+        r = rf.heave_coefficients(t, z, f, 2 * math.pi / period, 1962.0, t0, t1)
+        self.assertAlmostEqual(r["a33"], 17.9, delta=1e-6)
+        self.assertAlmostEqual(r["b33"], 36.6, delta=1e-5)
+        self.assertAlmostEqual(r["mean_force"], 196.2, delta=1e-6)
+        self.assertAlmostEqual(r["heave_amplitude"], 0.01, delta=1e-12)
+
+    def test_noise_averages_out(self):
+        # Noise of 10 % of the force amplitude on 250 samples: 1 % at most in a33.
+        period = 0.5
+        w = 2 * math.pi / period
+        t, z, f = forced_record(20.0, 10.0, 1962.0, 196.2, 0.01, period, 2 * period, noise=3.0)
+        t0, t1 = rf.whole_periods(t, period, 3 * period)
+        r = rf.heave_coefficients(t, z, f, w, 1962.0, t0, t1)
+        self.assertLess(abs(r["a33"] / 20.0 - 1), 0.01)
+        self.assertLess(abs(r["b33"] - 10.0) * w, 0.01 * 20.0 * w * w)
+        self.assertGreater(r["residual_rms"], 2.5)  # the noise and the second harmonic are left
+
+
+class ForcedHeaveCoarse(unittest.TestCase):
+    """configs/radiation_box_2d.yaml at dp 0.02 (10 particles per beam, 5 per
+    draft): omega sqrt(B/2g) = 1, BEM a33 = 17.50 kg/m, b33 = 36.16 kg/m/s
+    (B/T = 2, h/T = 2.5). Bounds from the measured values (README, Radiation
+    and response: measurements)."""
+
+    def test_added_mass_and_damping_against_bem(self):
+        binary = runner.find_binary()
+        scene = os.path.join(runner.SOURCE_DIR, "configs", "radiation_box_2d.yaml")
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "run")
+            rc, _ = runner.run_case(binary, scene, out, ["fluid.dp=0.02"])
+            self.assertEqual(rc, 0, open(os.path.join(out, "run.log")).read()[-2000:])
+            r = radiation_sph.analyse(out)
+        radiation_sph.print_result(r)
+        self.assertAlmostEqual(r["heave_amplitude"], 0.01, delta=1e-4)
+        self.assertEqual(r["periods_fitted"], 5)
+        self.assertLess(abs(r["mean_force_error"]), TOL_MEAN)
+        self.assertLess(abs(r["a33_error"]), TOL_A33)
+        self.assertLess(abs(r["b33_error"]), TOL_B33)
+
+
+TOL_MEAN, TOL_A33, TOL_B33 = 0.05, 0.10, 0.10
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,292 @@
+#!/usr/bin/python3
+"""Heave and roll of a freely floating 2D section in regular waves from a
+floatsph run, per wave amplitude, against linear potential theory
+(tools/radiation.py's response, with the body's centre of gravity, inertia
+and sway spring), and its mean sway drift against Maruo's drift force.
+
+  /usr/bin/python3 tools/response_sph.py analyse OUT [--periods 5] [--json FILE]
+  /usr/bin/python3 tools/response_sph.py sweep --periods-list 0.7,0.8,... --work DIR
+      [--scene configs/wave_response_box_2d.yaml] [--dp D] [--set KEY=VALUE ...]
+      [--binary build/floatsph] [--threads 1] [--reuse] [--csv FILE] [--plot FILE.png]
+
+analyse: OUT is the run's folder (summary.json with the `waves` section,
+bodies.csv, probes.csv, moorings.csv). The body is the scene's first free
+box; its section is the box below the still-water level (the depth from
+`waves`), its mass, centre of gravity and roll inertia the scene's, the
+spring the linear mooring on it (stiffness k1). First harmonics at the wave
+frequency over the last --periods whole periods of the record: heave of the
+centre of gravity, roll (from the quaternion), and the incident and reflected
+waves from the scene's first two elevation probes (Goda & Suzuki 1976). The
+motions are divided by the measured incident amplitude (and, beside it, by
+the target H/2). Drift: the mean sway offset over the window and the mean
+spring force k x it, against (1/2) rho g A^2 R^2 (1 + 2kh / sinh 2kh).
+
+sweep: one run per wave period: the paddle's period and ramp (2 periods),
+the body 1.5 wavelengths from the paddle's face, the probes 0.5 and 0.75
+wavelengths from it, a damping zone one wavelength long 0.3 m past the
+body (strength 1.6 omega), the run 11 periods long, probes every T/50.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import numpy as np  # noqa: E402
+
+from floatsph_validation import radiation_bem as rb  # noqa: E402
+from floatsph_validation import radiation_fit as rf  # noqa: E402
+from floatsph_validation import runner  # noqa: E402
+from floatsph_validation import wave_analysis as wa  # noqa: E402
+
+BODY_AT = 1.5   # wavelengths from the paddle's face
+PROBES_AT = (0.5, 0.75)
+GAP = 0.3
+WALL = 0.05
+PERIODS = 11
+RAMP = 2
+
+
+def free_body(scene):
+    for i, b in enumerate(scene["bodies"]):
+        if b.get("motion") == "free" and b["shape"]["type"] == "box":
+            return i, b
+    raise SystemExit("the scene has no free box")
+
+
+def body_model(scene, waves):
+    """Section, mass, centre of gravity (from the waterline centre), inertia and spring."""
+    i, b = free_body(scene)
+    beam, height = b["shape"]["size"][0], b["shape"]["size"][-1]
+    com = b.get("center_of_mass") or [0.0, 0.0]
+    floor = scene["domain"]["tank"]["min"][-1]
+    level = floor + waves["depth"]
+    centre_z = b["position"][-1] - com[-1]  # the box centre
+    draft = level - (centre_z - 0.5 * height)
+    zg = b["position"][-1] - level
+    inertia = b["inertia"] if not isinstance(b["inertia"], list) else b["inertia"][1][1]
+    spring, spring_z = 0.0, None
+    for m in scene.get("moorings", []):
+        if m["body"] == b["name"] and m["law"] == "linear":
+            spring += m["k1"]
+            spring_z = m["anchor"][-1] - level
+    return {"index": i, "name": b["name"], "beam": beam, "draft": draft, "mass": b["mass"] if "mass" in b else
+            b["density"] * beam * height, "zg": zg, "inertia": inertia, "spring": spring,
+            "spring_z": spring_z, "rest_x": b["position"][0], "rest_z": b["position"][-1], "level": level}
+
+
+def roll_angle(qw, qy):
+    """Rotation about y in 2D (unwrapped), rad."""
+    return np.unwrap(2.0 * np.arctan2(np.asarray(qy), np.asarray(qw)))
+
+
+def linear_theory(model, omega, depth, rho, g, amplitude):
+    s = rb.Solution(rb.rectangle(model["beam"], model["draft"]), omega, depth, rho, g)
+    cog = (0.0, model["zg"])
+    xi = rb.response(s, model["mass"], model["inertia"], cog, model["spring"], model["spring_z"])
+    return {"heave_rao_bem": abs(xi[1]), "roll_rao_bem": abs(xi[2]),
+            "sway_rao_bem": abs(xi[0] - model["zg"] * xi[2]),
+            "drift_force_bem": s.drift_force(xi, amplitude)}
+
+
+def analyse(out_dir, periods=5):
+    summary = runner.read_summary(out_dir)
+    if summary is None:
+        raise SystemExit("%s: no summary.json" % out_dir)
+    scene, waves = summary["scene"], summary["waves"]
+    period, height, depth, k = waves["period"], waves["height"], waves["depth"], waves["wavenumber"]
+    omega = 2 * math.pi / period
+    rho, g = scene["fluid"]["density"], -scene["gravity"][-1]
+    model = body_model(scene, waves)
+    rec = runner.read_bodies(out_dir)[model["name"]]
+    t = rec["t"]
+    t0, t1 = rf.whole_periods(t, period, t[-1] - periods * period - 1e-9)
+    arrival = waves["ramp"] + (model["rest_x"] - waves["paddle_face_x"]) / waves["group_speed"]
+    _, zc = rf.harmonic(t, rec["z"] - model["rest_z"], omega, t0, t1)
+    _, rc = rf.harmonic(t, roll_angle(rec["qw"], rec["qy"]), omega, t0, t1)
+    _, xc = rf.harmonic(t, rec["x"] - model["rest_x"], omega, t0, t1)
+    keep = (t > t0) & (t <= t1)
+    offset = float(np.mean(rec["x"][keep] - model["rest_x"]))
+    probes = runner.read_probes(out_dir)
+    elev = [p for p in scene["probes"] if p["type"] == "elevation"][:2]
+    _, c1 = wa.first_harmonic(probes["t"], probes[elev[0]["name"]], omega, t0, t1)
+    _, c2 = wa.first_harmonic(probes["t"], probes[elev[1]["name"]], omega, t0, t1)
+    inc, ref = wa.separate(c1, c2, k, elev[1]["x"] - elev[0]["x"])
+    r = {"out": out_dir, "period": period, "omega": omega, "kh": k * depth, "wave_height": height,
+         "window": [t0, t1], "waves_arrive": arrival, "incident_amplitude": inc,
+         "reflected_amplitude": ref, "incident_over_target": inc / (0.5 * height),
+         "heave_amplitude": abs(zc), "roll_amplitude_deg": math.degrees(abs(rc)), "sway_amplitude": abs(xc),
+         "heave_rao": abs(zc) / inc, "roll_rao": abs(rc) / inc, "sway_rao": abs(xc) / inc,
+         "heave_rao_target": abs(zc) / (0.5 * height), "roll_rao_target": abs(rc) / (0.5 * height),
+         "mean_sway_offset": offset, "mean_spring_force": model["spring"] * offset,
+         "dp": summary["dp"], "particles": summary["particles"]["fluid"],
+         "wall_seconds": summary["wall_seconds"],
+         "wall_seconds_per_period": summary["wall_seconds"] * period / summary["sim_time"],
+         "draft": model["draft"], "zg": model["zg"]}
+    r.update(linear_theory(model, omega, depth, rho, g, inc))
+    for m in ("heave", "roll", "sway"):
+        r[m + "_error"] = rf.relative_error(r[m + "_rao"], r[m + "_rao_bem"])
+    return r
+
+
+def print_result(r):
+    print("%s: T = %.4g s (kh %.3f), window %.2f-%.2f s (waves at the body from %.2f s), dp %g"
+          % (r["out"], r["period"], r["kh"], r["window"][0], r["window"][1], r["waves_arrive"], r["dp"]))
+    print("  incident A %.4g m (%.3f of H/2), reflected %.3g m" % (
+        r["incident_amplitude"], r["incident_over_target"], r["reflected_amplitude"]))
+    print("  heave/A %.3f (BEM %.3f, %+.1f %%), roll/A %.1f deg/m (BEM %.1f, %+.1f %%), sway/A %.3f "
+          "(BEM %.3f, %+.1f %%)" % (r["heave_rao"], r["heave_rao_bem"], 100 * r["heave_error"],
+                                    math.degrees(r["roll_rao"]), math.degrees(r["roll_rao_bem"]),
+                                    100 * r["roll_error"], r["sway_rao"], r["sway_rao_bem"],
+                                    100 * r["sway_error"]))
+    print("  mean sway offset %.3g mm, spring force %.3g N/m (Maruo drift %.3g N/m)" % (
+        1e3 * r["mean_sway_offset"], r["mean_spring_force"], r["drift_force_bem"]))
+    print("  wall time %.0f s, %.1f s per period" % (r["wall_seconds"], r["wall_seconds_per_period"]))
+
+
+def period_sets(scene, period, dp=None):
+    i, body = free_body(scene)
+    depth = None
+    for blk in scene["fluid"]["blocks"]:
+        depth = blk["box"]["max"][-1] - scene["domain"]["tank"]["min"][-1]
+    g = -scene["gravity"][-1]
+    omega = 2 * math.pi / period
+    length = 2 * math.pi / rb.wavenumber(omega, depth, g)
+    face = scene["fluid"]["blocks"][0]["box"]["min"][0]
+    xb = face + BODY_AT * length
+    half = 0.5 * body["shape"]["size"][0]
+    start = xb + half + GAP
+    end = start + length
+    wall = end + WALL
+    floor, top = scene["domain"]["tank"]["min"][-1], scene["domain"]["tank"]["max"][-1]
+    f = lambda v: "%.6g" % v  # noqa: E731
+    sets = ["domain.tank.max=[%s, %s]" % (f(wall), f(top)),
+            "fluid.blocks[0].box.max=[%s, %s]" % (f(wall), f(floor + depth)),
+            "bodies[%d].position=[%s, %s]" % (i, f(xb), f(body["position"][-1])),
+            "waves.period=%s" % f(period), "waves.ramp=%s" % f(RAMP * period),
+            "time.end=%s" % f(PERIODS * period), "time.output_interval=%s" % f(PERIODS * period),
+            "time.probe_interval=%s" % f(period / 50),
+            "damping_zones=[{start: %s, end: %s, strength: %s}]" % (f(start), f(end), f(1.6 * omega))]
+    for j, m in enumerate(scene.get("moorings", [])):
+        if m["body"] == body["name"]:
+            dx = m["anchor"][0] - body["position"][0]
+            sets.append("moorings[%d].anchor=[%s, %s]" % (j, f(xb + dx), f(m["anchor"][-1])))
+    elev = [j for j, p in enumerate(scene["probes"]) if p["type"] == "elevation"][:2]
+    for j, at in zip(elev, PROBES_AT):
+        sets.append("probes[%d].x=%s" % (j, f(face + at * length)))
+    if dp is not None:
+        sets.append("fluid.dp=%s" % f(dp))
+    return sets, {"wavelength": length, "flume": wall}
+
+
+def read_scene(binary, scene_path, sets, work):
+    out = os.path.join(work, "resolved")
+    rc, _ = runner.run_case(binary, scene_path, out, list(sets) + ["time.max_steps=1"])
+    summary = runner.read_summary(out)
+    if rc != 0 or summary is None:
+        raise SystemExit("%s: floatsph exited %d (see %s/run.log)" % (scene_path, rc, out))
+    return summary["scene"]
+
+
+COLUMNS = ("period", "kh", "dp", "particles", "incident_amplitude", "incident_over_target",
+           "reflected_amplitude", "heave_rao", "heave_rao_bem", "heave_error", "roll_rao", "roll_rao_bem",
+           "roll_error", "sway_rao", "sway_rao_bem", "sway_error", "heave_rao_target", "roll_rao_target",
+           "mean_sway_offset", "mean_spring_force", "drift_force_bem", "wall_seconds",
+           "wall_seconds_per_period")
+
+
+def write_csv(path, rows):
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(COLUMNS)
+        for r in rows:
+            w.writerow(["%.6g" % r[c] for c in COLUMNS])
+    os.replace(tmp, path)
+
+
+def plot(path, rows, scene, waves_depth):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    model = body_model(scene, {"depth": waves_depth})
+    rho, g = scene["fluid"]["density"], -scene["gravity"][-1]
+    ts = np.linspace(0.6, 1.8, 97)
+    th = [linear_theory(model, 2 * math.pi / T, waves_depth, rho, g, 1.0) for T in ts]
+    fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
+    ax[0].plot(ts, [x["heave_rao_bem"] for x in th], "k-", label="linear theory (tools/radiation.py)")
+    ax[1].plot(ts, [math.degrees(x["roll_rao_bem"]) for x in th], "k-", label="linear theory")
+    T = [r["period"] for r in rows]
+    ax[0].plot(T, [r["heave_rao"] for r in rows], "o", label="SPH dp %g" % rows[0]["dp"])
+    ax[1].plot(T, [math.degrees(r["roll_rao"]) for r in rows], "o", label="SPH dp %g" % rows[0]["dp"])
+    ax[0].set_ylabel("heave / A")
+    ax[1].set_ylabel("roll / A (deg/m)")
+    ax[1].set_yscale("log")
+    for a in ax:
+        a.set_xlabel("wave period T (s)")
+        a.grid(alpha=0.3)
+        a.legend(fontsize=8)
+    fig.tight_layout()
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, path)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="response_sph.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    an = sub.add_parser("analyse")
+    an.add_argument("out")
+    an.add_argument("--periods", type=int, default=5, help="whole periods at the record's end fitted")
+    an.add_argument("--json")
+    sw = sub.add_parser("sweep")
+    sw.add_argument("--periods-list", required=True, help="wave periods 'T1,T2,...' (s)")
+    sw.add_argument("--work", required=True)
+    sw.add_argument("--scene", default=os.path.join(runner.SOURCE_DIR, "configs", "wave_response_box_2d.yaml"))
+    sw.add_argument("--dp", type=float)
+    sw.add_argument("--set", action="append")
+    sw.add_argument("--binary")
+    sw.add_argument("--threads", type=int, default=1)
+    sw.add_argument("--periods", type=int, default=5)
+    sw.add_argument("--reuse", action="store_true")
+    sw.add_argument("--csv")
+    sw.add_argument("--plot")
+    a = ap.parse_args(argv)
+    if a.cmd == "analyse":
+        r = analyse(a.out, a.periods)
+        print_result(r)
+        if a.json:
+            with open(a.json, "w") as f:
+                json.dump(r, f, indent=1)
+        return 0
+    binary = runner.find_binary(a.binary)
+    base = list(a.set or [])
+    scene = read_scene(binary, a.scene, base, a.work)
+    rows = []
+    for T in [float(v) for v in a.periods_list.split(",")]:
+        sets, info = period_sets(scene, T, a.dp)
+        out = os.path.join(a.work, "T_%.3f" % T)
+        done = runner.read_summary(out) if a.reuse else None
+        if not (done and done.get("status") == "ok"):
+            print("running T = %.3f s: L = %.4g m, flume %.3g m" % (T, info["wavelength"], info["flume"]),
+                  flush=True)
+            rc, _ = runner.run_case(binary, a.scene, out, base + sets, a.threads)
+            if rc != 0:
+                raise SystemExit("%s: floatsph exited %d (see %s/run.log)" % (out, rc, out))
+        r = analyse(out, a.periods)
+        print_result(r)
+        rows.append(r)
+        if a.csv:
+            write_csv(a.csv, rows)
+    if a.plot:
+        depth = scene["fluid"]["blocks"][0]["box"]["max"][-1] - scene["domain"]["tank"]["min"][-1]
+        plot(a.plot, rows, scene, depth)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
