@@ -33,4 +33,7 @@ bodies:
 damping_zones:               # 0.3 m from the body's sides, one wavelength long, beta = 1.6 omega
   - {start: 0.4, end: 1.02, strength: 16}
   - {start: -0.4, end: -1.02, strength: 16}
+probes:                      # the radiated waves, 0.25 m from the body's sides
+  - {name: eta_right, type: elevation, x: 0.35}
+  - {name: eta_left, type: elevation, x: -0.35}
 output: {particles: false}

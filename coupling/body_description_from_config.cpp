@@ -35,8 +35,7 @@ PrescribedMotion motion_from(const BodyConfig& b) {
     case PrescribedKind::ConstantVelocity:
       return PrescribedMotion::constant_velocity(b.velocity, b.angular_velocity);
     case PrescribedKind::Sinusoid:
-      return PrescribedMotion::sinusoid(p.amplitude, p.period, p.phase, b.angular_velocity,
-                                        p.ramp);
+      return PrescribedMotion::sinusoid(p.amplitude, p.period, p.phase, b.angular_velocity, p.ramp);
     case PrescribedKind::VelocityTable: {
       std::vector<Real> t;
       std::vector<Vec3> v;

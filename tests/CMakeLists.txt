@@ -49,7 +49,10 @@ if(FLOATSPH_PYTHON3)
   add_test(NAME RadiationSPH.ForcedHeaveCoarse
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_radiation_sph.py
                    ForcedHeaveCoarse)
-  set_tests_properties(RadiationSPH.Fit RadiationSPH.ForcedHeaveCoarse PROPERTIES ENVIRONMENT
+  # tools/response_sph.py on a synthetic run (a one-step run's scene, known records).
+  add_test(NAME ResponseSPH.KnownMotions
+           COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_response_sph.py)
+  set_tests_properties(RadiationSPH.Fit RadiationSPH.ForcedHeaveCoarse ResponseSPH.KnownMotions PROPERTIES ENVIRONMENT
                        "FLOATSPH_BINARY=$<TARGET_FILE:floatsph>;OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
   add_test(NAME ValidationReport.NoAbsolutePaths
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_report_paths.py)

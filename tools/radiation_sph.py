@@ -96,6 +96,17 @@ def analyse(out_dir, settle=1.0, with_bem=True):
          **fit, "static_buoyancy": rho * g * sec["beam"] * sec["draft"],
          "a33_nd": fit["a33"] / unit_m, "b33_nd": fit["b33"] / (unit_m * omega)}
     r["mean_force_error"] = rf.relative_error(fit["mean_force"], r["static_buoyancy"])
+    # The radiated waves at the elevation probes: the damping their energy flux
+    # accounts for, b = rho g c_g (A_left^2 + A_right^2) / (w z_a)^2, beside the
+    # force's (what the force's damping has beyond it is dissipated near the body).
+    elev = [p for p in scene.get("probes", []) if p["type"] == "elevation"]
+    if len(elev) >= 2:
+        probes = runner.read_probes(out_dir)
+        k = rb.wavenumber(omega, sec["depth"], g)
+        amps = [abs(rf.harmonic(probes["t"], probes[p["name"]], omega, t0, t1)[1]) for p in elev[:2]]
+        cg = rb.group_velocity(omega, k, sec["depth"])
+        r["wave_amplitudes"] = amps
+        r["b33_from_waves"] = rho * g * cg * (amps[0] ** 2 + amps[1] ** 2) / (omega * fit["heave_amplitude"]) ** 2
     if with_bem:
         a, b = bem(sec["beam"], sec["draft"], sec["depth"], omega, rho, g)
         r.update({"a33_bem": a, "b33_bem": b, "a33_error": rf.relative_error(fit["a33"], a),
@@ -118,6 +129,9 @@ def print_result(r):
         line += "; BEM %.4g, %.4g: %+.1f %%, %+.1f %%" % (r["a33_bem"], r["b33_bem"], 100 * r["a33_error"],
                                                          100 * r["b33_error"])
     print(line)
+    if "b33_from_waves" in r:
+        print("  radiated waves %.4g, %.4g m: b33 from their energy flux %.4g kg/m/s" % (
+            r["wave_amplitudes"][0], r["wave_amplitudes"][1], r["b33_from_waves"]))
     print("  wall time %.1f s, %.1f s per period" % (r["wall_seconds"], r["wall_seconds_per_period"]))
 
 
@@ -171,7 +185,7 @@ def xi_list(text):
 
 COLUMNS = ("xi", "omega", "period", "dp", "particles", "periods_fitted", "heave_amplitude", "a33", "a33_bem",
            "a33_error", "b33", "b33_bem", "b33_error", "b33_error_of_impedance", "a33_nd", "b33_nd",
-           "mean_force_error", "residual_rms", "wall_seconds", "wall_seconds_per_period")
+           "mean_force_error", "residual_rms", "b33_from_waves", "wall_seconds", "wall_seconds_per_period")
 
 
 def write_csv(path, rows):
@@ -180,7 +194,7 @@ def write_csv(path, rows):
         w = csv.writer(f)
         w.writerow(COLUMNS)
         for r in rows:
-            w.writerow(["%.6g" % r[c] for c in COLUMNS])
+            w.writerow(["%.6g" % r.get(c, float("nan")) for c in COLUMNS])
     os.replace(tmp, path)
 
 
