@@ -14,10 +14,12 @@ import numpy as np
 
 
 def whole_periods(t, period, start):
-    """(t0, t1): the latest whole number of periods from `start` to the last sample."""
+    """(t0, t1): the latest whole number of periods from `start` to the last sample (a
+    hundredth of a period short of a whole one counts as whole: the last row of a run
+    may fall a step before its end)."""
     t = np.asarray(t, dtype=float)
     end = float(t[-1])
-    n = int(math.floor((end - start) / period + 1e-9))
+    n = int(math.floor((end - start) / period + 1e-2))
     if n < 1:
         raise ValueError("less than one period after t = %g (the record ends at %g)" % (start, end))
     return end - n * period, end
