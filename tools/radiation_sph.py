@@ -203,7 +203,7 @@ def plot(path, rows, scene_sec, rho, g):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     beam, draft, depth = scene_sec["beam"], scene_sec["draft"], scene_sec["depth"]
-    xs = np.linspace(0.3, 1.7, 57)
+    xs = np.linspace(0.4, 1.6, 25)
     om = xs * math.sqrt(2 * g / beam)
     ab = np.array([bem(beam, draft, depth, w, rho, g) for w in om])
     unit = rho * beam * draft
