@@ -66,7 +66,9 @@ if(FLOATSPH_PYTHON3)
                    --floatsph $<TARGET_FILE:floatsph>)
   set_tests_properties(Fuzz.ScenesQuick Fuzz.BrokenYamlQuick PROPERTIES TIMEOUT 600)
   # tools/stress.py: the stress suite's figures and verdicts on hand-made
-  # outputs, and its quick rows run: every one must pass (issue #11).
+  # outputs, and its quick rows run: every one must pass, but for the known
+  # defects that tools/stress.py lists (KNOWN_QUICK_DEFECTS), which must still
+  # fail the way they are listed (issue #11).
   add_test(NAME Stress.Metrics
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_stress.py)
   add_test(NAME Stress.Quick

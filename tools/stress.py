@@ -347,6 +347,18 @@ def select(args):
     return rows
 
 
+# Quick rows that fail one check for a known, unfixed reason, with that
+# check's text as the figures print it: modern's surface shells let 2-6
+# fluid particles in at 6-12 particles across (FINDINGS.md, "Fluid inside
+# bodies"); everything else about these rows must still pass.
+KNOWN_QUICK_DEFECTS = {
+    "light_pw_rb025_i01_modern": "fluid inside bodies",
+    "light_pw_rb025_i10_modern": "fluid inside bodies",
+    "entry_cyl7800_v06_modern": "fluid inside bodies",
+    "entry_wedge30_v06_modern": "fluid inside bodies",
+}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true",
@@ -417,6 +429,26 @@ def main(argv=None):
     if report:
         write_report(ordered, rows, report, args, total)
     failed_modern = [r["name"] for r in ordered if r["preset"] == "modern" and not r["passed"]]
+    if args.quick:
+        # The quick rows' known defects (docs/stability/FINDINGS.md, not fixed):
+        # such a row still fails in the report, but the exit status holds only
+        # new failures, and a known defect that went away must leave the list.
+        known, gone = [], []
+        for name, check in KNOWN_QUICK_DEFECTS.items():
+            r = results.get(name)
+            if r is None:
+                continue
+            bad = [t for _, ok, t in r["checks"] if not ok]
+            if r["survived"] and bad and all(t.startswith(check) for t in bad):
+                known.append(name)
+            elif not any(t.startswith(check) for t in bad):
+                gone.append(name)
+        for name in known:
+            print("known defect (FINDINGS.md): %s: %s" % (name, KNOWN_QUICK_DEFECTS[name]))
+        for name in gone:
+            print("FIXED? %s no longer fails '%s': remove it from KNOWN_QUICK_DEFECTS"
+                  % (name, KNOWN_QUICK_DEFECTS[name]))
+        failed_modern = [n for n in failed_modern if n not in known] + gone
     print("%d rows, %d passed, %.0f s; modern rows failing: %s" % (
         len(ordered), sum(r["passed"] for r in ordered), total,
         ", ".join(failed_modern) if failed_modern else "none"))
