@@ -50,13 +50,10 @@ SchemeConfig scheme_preset(Preset preset, int dimension) {
       s.integrator = IntegratorType::PredictorCorrector;
       s.xsph = true;
       s.shepard_every = 30;
-      // The study's scheme lists Monaghan's (2000) artificial pressure, but
-      // with it the study's buoyant cylinder and forced exit stop unstable at
-      // every dp tried (dp 25 mm: t = 0.48 s and 0.30 s; fluid particles shot
-      // out at 10-37 m/s where the wake's noisy pressure is negative), also
-      // when it acts on fluid-fluid pairs only, with density diffusion or
-      // with Adami walls; without it both run to the end (README, Validation).
-      s.tensile_correction = false;
+      // Monaghan's (2000) artificial pressure, as the study's scheme lists it.
+      // The study's buoyant and exit scenes turn it off (configs/paper/*.yaml,
+      // README scheme.tensile_correction): there it breaks them.
+      s.tensile_correction = true;
       break;
   }
   return s;

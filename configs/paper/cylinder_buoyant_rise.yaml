@@ -31,6 +31,12 @@ scheme:
   coefh: 0.84
   viscosity: {model: laminar_sps, nu: 1.0e-6}
   shepard_every: 30
+  # Monaghan's artificial pressure (on in the paper preset) is off here: with
+  # it this case stops unstable (dp 25 mm: the buoyant cylinder at 0.48 s, the
+  # exit at 0.30 s; fluid shot out at 10-37 m/s where the wake's pressure is
+  # negative), also on fluid-fluid pairs only, with density diffusion or with
+  # Adami walls; without it the case runs to the end (README).
+  tensile_correction: false
 coupling: {interval_steps: 10, force: pressure_integration}
 bodies:
   - name: cylinder

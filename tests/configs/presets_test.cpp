@@ -56,7 +56,7 @@ TEST(Presets, PaperDefaults2d) {
   EXPECT_TRUE(c.xsph);
   EXPECT_DOUBLE_EQ(c.xsph_epsilon, 0.5);
   EXPECT_EQ(c.shepard_every, 30);
-  EXPECT_FALSE(c.tensile_correction);  // off: it breaks the study's buoyant and exit cases
+  EXPECT_TRUE(c.tensile_correction);
   EXPECT_DOUBLE_EQ(c.tensile_epsilon, 0.2);
   EXPECT_EQ(s.coupling.added_mass, AddedMassModel::Auto);
   EXPECT_DOUBLE_EQ(s.coupling.added_mass_coefficient, 1.0);
@@ -97,7 +97,7 @@ coupling: {interval_steps: 1}
   EXPECT_FALSE(c.xsph);
   EXPECT_EQ(c.boundary, BoundaryType::Adami);
   EXPECT_EQ(c.integrator, IntegratorType::PredictorCorrector);  // preset
-  EXPECT_FALSE(c.tensile_correction);                           // preset
+  EXPECT_TRUE(c.tensile_correction);                            // preset
   EXPECT_EQ(s.coupling.interval_steps, 1);
   EXPECT_EQ(s.coupling.force, WrenchMethod::PressureIntegration);  // preset
 }

@@ -306,7 +306,7 @@ TEST(PaperCases, WedgeForced30CoarseModernFollowsLogvinovich) {
 // With Monaghan's artificial pressure (which the study's scheme lists) it goes
 // unstable under the rising cylinder: the wake's noisy negative pressure makes
 // the term shoot fluid particles out (README, scheme.tensile_correction). The
-// `paper` preset therefore leaves it off, and the scheme runs to 0.8 s, past
+// scene therefore turns it off, and the scheme runs to 0.8 s, past
 // the top breaking the surface at 0.75 s. dp 40 mm, the coarse level. The
 // surface over the cylinder is rough at this dp (bumps of 1-2 dp), so symmetry is
 // checked only until the top is 0.3 D below still water (t = 0.6 s), to half a dp.
