@@ -235,13 +235,9 @@ def sweep(a):
     for xi in xi_list(a.xi):
         sets, info = frequency_sets(scene, xi, a.dp)
         out = os.path.join(a.work, "xi_%.3f" % xi)
-        done = runner.read_summary(out) if a.reuse else None
-        if not (done and done.get("status") == "ok"):
-            print("running xi = %.3f: T = %.4g s, L = %.4g m, tank %.3g m" % (
-                xi, info["period"], info["wavelength"], info["tank"]), flush=True)
-            rc, _ = runner.run_case(binary, a.scene, out, base_sets + sets, a.threads)
-            if rc != 0:
-                raise SystemExit("%s: floatsph exited %d (see %s/run.log)" % (out, rc, out))
+        print("xi = %.3f: T = %.4g s, L = %.4g m, tank %.3g m" % (
+            xi, info["period"], info["wavelength"], info["tank"]), flush=True)
+        runner.run_unless_done(binary, a.scene, out, base_sets + sets, a.threads, a.reuse)
         r = analyse(out, a.settle)
         print_result(r)
         rows.append(r)

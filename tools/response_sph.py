@@ -270,13 +270,9 @@ def main(argv=None):
     for T in [float(v) for v in a.periods_list.split(",")]:
         sets, info = period_sets(scene, T, a.dp)
         out = os.path.join(a.work, "T_%.3f" % T)
-        done = runner.read_summary(out) if a.reuse else None
-        if not (done and done.get("status") == "ok"):
-            print("running T = %.3f s: L = %.4g m, flume %.3g m" % (T, info["wavelength"], info["flume"]),
-                  flush=True)
-            rc, _ = runner.run_case(binary, a.scene, out, base + sets, a.threads)
-            if rc != 0:
-                raise SystemExit("%s: floatsph exited %d (see %s/run.log)" % (out, rc, out))
+        print("T = %.3f s: L = %.4g m, flume %.3g m" % (T, info["wavelength"], info["flume"]),
+              flush=True)
+        runner.run_unless_done(binary, a.scene, out, base + sets, a.threads, a.reuse)
         r = analyse(out, a.periods)
         print_result(r)
         rows.append(r)

@@ -105,3 +105,15 @@ def write_csv(path, header, columns):
         w.writerow(header)
         for row in zip(*columns):
             w.writerow(["%.9g" % v for v in row])
+
+
+def run_unless_done(binary, scene, out_dir, sets=(), threads=1, reuse=False):
+    """run_case, unless reuse and out_dir already holds a finished run; a
+    failed run stops the calling tool (SystemExit naming its log)."""
+    done = read_summary(out_dir) if reuse else None
+    if done and done.get("status") == "ok":
+        return False
+    rc, _ = run_case(binary, scene, out_dir, sets, threads)
+    if rc != 0:
+        raise SystemExit("%s: floatsph exited %d (see %s/run.log)" % (out_dir, rc, out_dir))
+    return True
