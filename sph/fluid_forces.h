@@ -66,6 +66,9 @@ class FluidForces final : public ForceModel<Dim> {
   }
 
   const char* description() const override { return Kernel::name; }
+  bool uses_grid(const SurfaceSamples<Dim>& samples) const override {
+    return opt_.boundary == BoundaryType::Adami || Viscosity::has_stress || samples.size() > 0;
+  }
   KernelType kernel() const override { return Kernel::type; }
   ViscosityType viscosity() const override { return Viscosity::type; }
   Precision precision() const override {
@@ -86,42 +89,71 @@ class FluidForces final : public ForceModel<Dim> {
     const bool dbc = opt_.boundary == BoundaryType::Dbc;
     const T solid_visc = T(opt_.boundary_viscosity_factor);
     const int* nb = list.neighbors();
+    accum_.assign(n, Accum{});
+    if (opt_.xsph) xsph_accum_.assign(static_cast<std::size_t>(n) * Dim, T(0));
+    // Each fluid-fluid pair is evaluated once, by its lower particle, which
+    // adds the partner's share to the partner (at most upper_span() indices
+    // above). Blocks of at least that many particles are processed in two
+    // phases, even blocks then odd ones: blocks of one phase write disjoint
+    // ranges, so there are no races, and every particle's sums are added in an
+    // order fixed by the list alone, the same for any thread count.
+    const int block = std::max(list.upper_span(), kMinBlock);
+    const int blocks = n == 0 ? 0 : (n - 1) / block + 1;
+    for (int phase = 0; phase < 2; ++phase) {
+#pragma omp parallel for schedule(dynamic, 1)
+      for (int k = phase; k < blocks; k += 2) {
+        const int a1 = std::min(n, (k + 1) * block);
+        for (int a = k * block; a < a1; ++a) {
+          const ParticleKind kind = ps.kind[a];
+          PairSums s;
+          const std::int64_t b0 = list.begin(a), bu = list.upper(a), b1 = list.split(a),
+                             b2 = list.end(a);
+          if (kind == ParticleKind::Fluid) {
+            sum_fluid_pairs_once(a, nb + bu, b1 - bu, s);
+            sum_pairs<false>(a, nb + b1, b2 - b1, solid_visc, s);
+            Accum& acc = accum_[a];
+            for (int d = 0; d < Dim; ++d) acc.acc[d] += s.acc[d];
+            acc.drho += s.drho;
+            acc.mu = std::max(acc.mu, s.mu);
+            if (opt_.xsph)
+              for (int d = 0; d < Dim; ++d) xsph_accum_[a * Dim + d] += s.xsph[d];
+          } else if (dbc || kind == ParticleKind::Body) {
+            // A wall (DBC) or body particle: its fluid neighbours only.
+            sum_pairs<false>(a, nb + b0, b1 - b0, solid_visc, s);
+            if constexpr (Viscosity::has_stress)
+              add_stress(ps, a, nb + b0, b1 - b0, opt_.boundary_viscosity_factor, s);
+            if (dbc) out.density_rate[a] = static_cast<Real>(s.drho);
+            if (kind == ParticleKind::Body) {
+              for (int d = 0; d < Dim; ++d)
+                out.boundary_force[a][d] = ps.mass[a] * static_cast<Real>(s.acc[d]);
+            }
+          }
+        }
+      }
+    }
     Real max_acc = 0.0, max_mu = 0.0;
 #pragma omp parallel for schedule(static, 256) reduction(max : max_acc, max_mu)
     for (int a = 0; a < n; ++a) {
-      const ParticleKind kind = ps.kind[a];
-      if (kind != ParticleKind::Fluid && !dbc && kind != ParticleKind::Body) continue;
-      PairSums s;
-      const std::int64_t b0 = list.begin(a), b1 = list.split(a), b2 = list.end(a);
-      if (kind == ParticleKind::Fluid) {
-        sum_pairs<true>(a, nb + b0, b1 - b0, T(1), s);
-        sum_pairs<false>(a, nb + b1, b2 - b1, solid_visc, s);
-        if constexpr (Viscosity::has_stress) {
-          add_stress(ps, a, nb + b0, b1 - b0, 1.0, s);
-          add_stress(ps, a, nb + b1, b2 - b1, opt_.boundary_viscosity_factor, s);
-        }
-        Vec<Dim> acc;
-        for (int d = 0; d < Dim; ++d) acc[d] = static_cast<Real>(s.acc[d]);
-        acc += opt_.gravity;
-        out.acceleration[a] = acc;
-        out.density_rate[a] = static_cast<Real>(s.drho);
-        if (opt_.xsph) {
-          for (int d = 0; d < Dim; ++d)
-            out.xsph[a][d] = opt_.xsph_epsilon * static_cast<Real>(s.xsph[d]);
-        }
-        max_acc = std::max(max_acc, acc.norm());
-        max_mu = std::max(max_mu, opt_.h * static_cast<Real>(s.mu));
-      } else {
-        // A wall (DBC) or body particle: its fluid neighbours only.
-        sum_pairs<false>(a, nb + b0, b1 - b0, solid_visc, s);
-        if constexpr (Viscosity::has_stress)
-          add_stress(ps, a, nb + b0, b1 - b0, opt_.boundary_viscosity_factor, s);
-        if (dbc) out.density_rate[a] = static_cast<Real>(s.drho);
-        if (kind == ParticleKind::Body) {
-          for (int d = 0; d < Dim; ++d)
-            out.boundary_force[a][d] = ps.mass[a] * static_cast<Real>(s.acc[d]);
-        }
+      if (ps.kind[a] != ParticleKind::Fluid) continue;
+      const Accum& s = accum_[a];
+      Vec<Dim> acc;
+      for (int d = 0; d < Dim; ++d) acc[d] = static_cast<Real>(s.acc[d]);
+      if constexpr (Viscosity::has_stress) {
+        PairSums stress;
+        const std::int64_t b0 = list.begin(a), b1 = list.split(a), b2 = list.end(a);
+        add_stress(ps, a, nb + b0, b1 - b0, 1.0, stress);
+        add_stress(ps, a, nb + b1, b2 - b1, opt_.boundary_viscosity_factor, stress);
+        for (int d = 0; d < Dim; ++d) acc[d] += static_cast<Real>(stress.acc[d]);
       }
+      acc += opt_.gravity;
+      out.acceleration[a] = acc;
+      out.density_rate[a] = static_cast<Real>(s.drho);
+      if (opt_.xsph) {
+        for (int d = 0; d < Dim; ++d)
+          out.xsph[a][d] = opt_.xsph_epsilon * static_cast<Real>(xsph_accum_[a * Dim + d]);
+      }
+      max_acc = std::max(max_acc, acc.norm());
+      max_mu = std::max(max_mu, opt_.h * static_cast<Real>(s.mu));
     }
     out.max_acceleration = max_acc;
     out.max_mu = max_mu;
@@ -135,6 +167,15 @@ class FluidForces final : public ForceModel<Dim> {
     T mu = T(0);       // max |v.r| / (r^2 + eta^2) over the pairs within the support
     T xsph[Dim] = {};  // XSPH sum (fluid neighbours)
   };
+  // What a fluid particle has gathered so far, in memory: its own pairs' sums
+  // and the shares its lower partners added to it.
+  struct Accum {
+    T acc[Dim] = {};
+    T drho = T(0);
+    T mu = T(0);
+  };
+  // Blocks of the pair loop hold at least this many particles.
+  static constexpr int kMinBlock = 512;
 
   void prepare_pressures(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid) {
     const int n = static_cast<int>(ps.size());
@@ -213,12 +254,7 @@ class FluidForces final : public ForceModel<Dim> {
       // The skin's pairs (beyond the support) would add exactly 0: skipped.
       if (!(r2 < support2)) continue;
       const T rr = std::sqrt(r2);
-      PairScalars<T> g;
-      g.r2 = r2;
-      g.F = kernel.template grad_factor<T>(rr);
-      g.vr = vr;
-      g.rho_sum = rho_a + rho[b];
-      g.inv_r2_eta2 = T(1) / (r2 + eta2);
+      const PairScalars<T> g = pair_scalars(kernel, r2, rr, vr, rho_a + rho[b], eta2);
       const T mb = mass[b];
       T pterm = pr2_a + pr2[b] + visc_scale * visc.get().pressure_like(g);
       if (tensile) {
@@ -237,7 +273,7 @@ class FluidForces final : public ForceModel<Dim> {
       const T mu_ab = std::abs(vr) * g.inv_r2_eta2;
       mu = std::max(mu, mu_ab);
       if (xsph) {
-        const T w = T(2) * mb / g.rho_sum * kernel.template W<T>(rr);
+        const T w = T(2) * mb * g.inv_rho_sum * kernel.template W<T>(rr);
         xs0 -= w * v[0];
         xs1 -= w * v[1];
         if constexpr (Dim == 3) xs2 -= w * v[2];
@@ -247,6 +283,99 @@ class FluidForces final : public ForceModel<Dim> {
     for (int d = 0; d < Dim; ++d) s.acc[d] += acc[d], s.xsph[d] += xs[d];
     s.drho += drho;
     s.mu = std::max(s.mu, mu);
+  }
+
+  // The fluid-fluid pairs of a with its upper neighbours nb[0, count), each
+  // evaluated once: a's share is summed into s, the partner b's share (the
+  // same per-unit-mass term with the opposite sign, times m_a) is added to
+  // accum_[b]. Both shares are what the gather from each side would add.
+  void sum_fluid_pairs_once(int a, const int* nb, std::int64_t count, PairSums& s) {
+    const Real* x = x_;
+    Real xa[Dim];
+    T va[Dim], gravity[Dim];
+    for (int d = 0; d < Dim; ++d) {
+      xa[d] = x[a * Dim + d];
+      va[d] = vel_[d][a];
+      gravity[d] = T(opt_.gravity[d]);
+    }
+    const T pr2_a = p_over_rho2_[a], rho_a = rho_[a], rho_dev_a = rho_dev_[a];
+    const T tensile_a = tensile_r_[a], mass_a = mass_[a], volume_a = volume_[a];
+    const T eta2 = T(eta2_), support2 = T(support2_), inv_w_dp = T(inv_w_dp_);
+    const bool tensile = opt_.tensile_correction;
+    const bool xsph = opt_.xsph;
+    const Kernel kernel = kernel_;
+    const Diffusion diff = diff_;
+    const LocalCopy<Viscosity> visc(visc_);
+    const T* vel[Dim];
+    for (int d = 0; d < Dim; ++d) vel[d] = vel_[d].data();
+    const T *rho = rho_.data(), *rho_dev = rho_dev_.data(), *pr2 = p_over_rho2_.data();
+    const T *mass = mass_.data(), *volume = volume_.data(), *tens = tensile_r_.data();
+    Accum* accum = accum_.data();
+    T* xsph_accum = xsph_accum_.data();
+    T acc0 = 0, acc1 = 0, acc2 = 0, drho = 0, mu = 0, xs0 = 0, xs1 = 0, xs2 = 0;
+    for (std::int64_t k = 0; k < count; ++k) {
+      const int b = nb[k];
+      T r[Dim], v[Dim];
+      T r2 = 0, vr = 0, g_dot_r = 0;
+      for (int d = 0; d < Dim; ++d) {
+        r[d] = T(xa[d] - x[b * Dim + d]);
+        v[d] = va[d] - vel[d][b];
+        r2 += r[d] * r[d];
+        vr += v[d] * r[d];
+        g_dot_r += gravity[d] * r[d];
+      }
+      if (!(r2 < support2)) continue;
+      const T rr = std::sqrt(r2);
+      const PairScalars<T> g = pair_scalars(kernel, r2, rr, vr, rho_a + rho[b], eta2);
+      T pterm = pr2_a + pr2[b] + visc.get().pressure_like(g);
+      if (tensile) {
+        const T f = kernel.template W<T>(rr) * inv_w_dp;
+        const T f2 = f * f;
+        pterm += (tensile_a + tens[b]) * f2 * f2;
+      }
+      const T radial = -pterm * g.F;
+      const T along_v = visc.get().velocity_coeff(g);
+      T t[Dim];
+      for (int d = 0; d < Dim; ++d) t[d] = radial * r[d] + along_v * v[d];
+      const T mb = mass[b];
+      acc0 += mb * t[0];
+      acc1 += mb * t[1];
+      if constexpr (Dim == 3) acc2 += mb * t[2];
+      Accum& ab = accum[b];
+      for (int d = 0; d < Dim; ++d) ab.acc[d] -= mass_a * t[d];
+      const T vrF = vr * g.F;
+      const T rho_ab = rho_dev_a - rho_dev[b];
+      drho += mb * vrF + diff.rate(g, rho_ab, volume[b], g_dot_r);
+      ab.drho += mass_a * vrF + diff.rate(g, -rho_ab, volume_a, -g_dot_r);
+      const T mu_ab = std::abs(vr) * g.inv_r2_eta2;
+      mu = std::max(mu, mu_ab);
+      ab.mu = std::max(ab.mu, mu_ab);
+      if (xsph) {
+        const T w = T(2) * g.inv_rho_sum * kernel.template W<T>(rr);
+        xs0 -= mb * w * v[0];
+        xs1 -= mb * w * v[1];
+        if constexpr (Dim == 3) xs2 -= mb * w * v[2];
+        for (int d = 0; d < Dim; ++d) xsph_accum[b * Dim + d] += mass_a * w * v[d];
+      }
+    }
+    const T acc[3] = {acc0, acc1, acc2}, xs[3] = {xs0, xs1, xs2};
+    for (int d = 0; d < Dim; ++d) s.acc[d] += acc[d], s.xsph[d] += xs[d];
+    s.drho += drho;
+    s.mu = std::max(s.mu, mu);
+  }
+
+  // The scalars every term of one pair shares; one division gives both
+  // reciprocals.
+  static PairScalars<T> pair_scalars(const Kernel& kernel, T r2, T r, T vr, T rho_sum, T eta2) {
+    PairScalars<T> g;
+    g.r2 = r2;
+    g.F = kernel.template grad_factor<T>(r);
+    g.vr = vr;
+    const T r2_eta2 = r2 + eta2;
+    const T inv_both = T(1) / (r2_eta2 * rho_sum);
+    g.inv_r2_eta2 = inv_both * rho_sum;
+    g.inv_rho_sum = inv_both * r2_eta2;
+    return g;
   }
 
   // The SPS stress term of the pairs of a with nb[0, count), in double.
@@ -271,6 +400,8 @@ class FluidForces final : public ForceModel<Dim> {
   const Real* x_ = nullptr;
   std::vector<T> vel_[Dim];
   std::vector<T> rho_, rho_dev_, p_over_rho2_, mass_, volume_, tensile_r_;
+  std::vector<Accum> accum_;
+  std::vector<T> xsph_accum_;  // Dim per particle
 };
 
 }  // namespace floatsph

@@ -49,7 +49,9 @@ void FluidSolver<Dim>::evaluate(Real t) {
   double t1 = omp_get_wtime();
   timings_.boundary_motion += t1 - t0;
   guard_.check(ps_, t, steps_);  // no NaN or runaway particle sizes the grid
-  grid_.build(ps_.position);
+  // The pairs come from the list; the grid only for the passes that use it
+  // (users after the step rebuild it: rebuild_grid()).
+  if (forces_->uses_grid(samples_)) grid_.build(ps_.position);
   // Body motion may have made the list stale mid-step: rebuilt in place,
   // without re-sorting (the integrator holds the step's start state by index).
   if (list_.stale(ps_.position)) build_list();

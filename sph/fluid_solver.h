@@ -51,6 +51,8 @@ class FluidSolver {
   const SchemeOptions<Dim>& options() const { return opt_; }
   const Derivatives<Dim>& derivatives() const { return d_; }
   const SurfaceSamples<Dim>& surface_samples() const { return samples_; }
+  // The grid of the last rebuild_grid() (a step need not build it: call
+  // rebuild_grid() before reading it after a step).
   const NeighborGrid<Dim>& grid() const { return grid_; }
   const NeighborList<Dim>& neighbor_list() const { return list_; }
   // How many times the neighbour list was built.

@@ -37,6 +37,10 @@ class ForceModel {
   void compute(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid, Derivatives<Dim>& out) {
     compute(ps, grid, SurfaceSamples<Dim>{}, out);
   }
+  // Whether compute() reads `grid` (the Adami wall pressures, the SPS
+  // stresses, the surface samples' pressures): when not, the solver builds no
+  // grid for it.
+  virtual bool uses_grid(const SurfaceSamples<Dim>& samples) const = 0;
   virtual const char* description() const = 0;
   // The kernel and viscosity model this instantiation was built for.
   virtual KernelType kernel() const = 0;

@@ -18,14 +18,15 @@ void NeighborList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<
 
   // Pass 1: each fluid particle counts its fluid and solid neighbours; each
   // solid counts the fluid particles that list it (its own list's length).
-  std::vector<int> fluid_count(n, 0), solid_count(n, 0);
+  std::vector<int> fluid_count(n, 0), solid_count(n, 0), lower_count(n, 0);
 #pragma omp parallel for schedule(static, 256)
   for (int a = 0; a < n; ++a) {
     if (kind[a] != ParticleKind::Fluid) continue;
-    int nf = 0, ns = 0;
+    int nf = 0, ns = 0, nl = 0;
     grid_.for_each_neighbor(a, x, [&](int b, const Vec<Dim>&, Real) {
       if (kind[b] == ParticleKind::Fluid) {
         ++nf;
+        nl += b < a;
       } else {
         ++ns;
 #pragma omp atomic
@@ -34,27 +35,39 @@ void NeighborList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<
     });
     fluid_count[a] = nf;
     solid_count[a] = ns;
+    lower_count[a] = nl;
   }
   // A fluid particle's list is nf + ns long, a solid's is its count of fluid neighbours.
   offset_.assign(n + 1, 0);
   split_.resize(n);
+  upper_.resize(n);
   for (int a = 0; a < n; ++a) {
     const bool fluid = kind[a] == ParticleKind::Fluid;
     offset_[a + 1] = offset_[a] + (fluid ? fluid_count[a] + solid_count[a] : solid_count[a]);
     split_[a] = offset_[a] + (fluid ? fluid_count[a] : solid_count[a]);
+    upper_[a] = fluid ? offset_[a] + lower_count[a] : split_[a];
   }
   neighbors_.resize(static_cast<std::size_t>(offset_[n]));
 
-  // Pass 2: fill the fluid particles' lists, fluid neighbours then solid
-  // ones, each part in the grid's order.
-#pragma omp parallel for schedule(static, 256)
+  // Pass 2: fill the fluid particles' lists, fluid neighbours (lower, then
+  // upper index) then solid ones, each part in the grid's order.
+  int span = 0;
+#pragma omp parallel for schedule(static, 256) reduction(max : span)
   for (int a = 0; a < n; ++a) {
     if (kind[a] != ParticleKind::Fluid) continue;
-    std::int64_t f = offset_[a], s = split_[a];
+    std::int64_t lo = offset_[a], hi = upper_[a], s = split_[a];
     grid_.for_each_neighbor(a, x, [&](int b, const Vec<Dim>&, Real) {
-      neighbors_[kind[b] == ParticleKind::Fluid ? f++ : s++] = b;
+      if (kind[b] != ParticleKind::Fluid) {
+        neighbors_[s++] = b;
+      } else if (b < a) {
+        neighbors_[lo++] = b;
+      } else {
+        neighbors_[hi++] = b;
+        span = std::max(span, b - a);
+      }
     });
   }
+  upper_span_ = span;
   // Pass 3: the solids' lists are the transpose of the fluid particles'
   // solid parts; filled in order of the fluid index, so the list (and the
   // order in which its pairs are summed) does not depend on the threads.
@@ -79,7 +92,7 @@ bool NeighborList<Dim>::stale(const std::vector<Vec<Dim>>& x) const {
 template <int Dim>
 std::size_t NeighborList<Dim>::bytes() const {
   return neighbors_.capacity() * sizeof(int) +
-         (offset_.capacity() + split_.capacity()) * sizeof(std::int64_t) +
+         (offset_.capacity() + split_.capacity() + upper_.capacity()) * sizeof(std::int64_t) +
          built_at_.capacity() * sizeof(Vec<Dim>);
 }
 

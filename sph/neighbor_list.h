@@ -8,7 +8,10 @@
 //
 // Each fluid particle lists its fluid neighbours first, then its solid
 // (wall and body) ones, so the pair loop runs a fluid-fluid and a
-// fluid-solid loop with no kind test inside. A wall or body particle lists
+// fluid-solid loop with no kind test inside. The fluid part holds the
+// neighbours of lower index first, then those of higher index: the upper
+// half, [upper(a), split(a)), lists every fluid-fluid pair exactly once, for
+// the pair loop that evaluates each pair once (sph/fluid_forces.h). A wall or body particle lists
 // its fluid neighbours only (the transpose of the fluid particles' solid
 // parts, so solids far from the fluid cost nothing to find).
 //
@@ -43,6 +46,11 @@ class NeighborList {
   // neighbors().
   std::int64_t begin(int a) const { return offset_[a]; }
   std::int64_t split(int a) const { return split_[a]; }
+  // The fluid neighbours of a with an index above a: [upper(a), split(a)).
+  std::int64_t upper(int a) const { return upper_[a]; }
+  // The largest b - a over the upper halves (0 when empty): a pair's partner
+  // lies at most span() indices above the particle that lists it.
+  int upper_span() const { return upper_span_; }
   std::int64_t end(int a) const { return offset_[a + 1]; }
   const int* neighbors() const { return neighbors_.data(); }
   std::size_t pair_count() const { return neighbors_.size(); }
@@ -60,7 +68,8 @@ class NeighborList {
   NeighborGrid<Dim> grid_;
   Real radius_ = 0.0, skin_ = 0.0;
   std::vector<Vec<Dim>> built_at_;
-  std::vector<std::int64_t> offset_, split_;
+  std::vector<std::int64_t> offset_, split_, upper_;
+  int upper_span_ = 0;
   std::vector<int> neighbors_;
 };
 

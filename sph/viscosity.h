@@ -30,7 +30,7 @@ struct PairScalars {
   T r2;           // |r_ab|^2
   T F;            // grad_a W_ab = r_ab * F
   T vr;           // v_ab . r_ab
-  T rho_sum;      // rho_a + rho_b
+  T inv_rho_sum;  // 1 / (rho_a + rho_b)
   T inv_r2_eta2;  // 1 / (r^2 + eta^2), shared by several terms
 };
 
@@ -79,7 +79,7 @@ struct ArtificialViscosity : ViscosityDefaults {
   // Only approaching pairs (v.r < 0); mu_ab / h = v.r / (r^2 + eta^2).
   template <class T>
   T pressure_like(const PairScalars<T>& g) const {
-    const T pi = T(-2 * alpha_c_h) * g.vr * g.inv_r2_eta2 / g.rho_sum;
+    const T pi = T(-2 * alpha_c_h) * g.vr * g.inv_r2_eta2 * g.inv_rho_sum;
     return g.vr < T(0) ? pi : T(0);
   }
 };
@@ -99,7 +99,7 @@ struct LaminarViscosity : ViscosityDefaults {
   static Real dt_limit(const SchemeOptions<Dim>& o) { return 0.125 * o.h * o.h / o.nu; }
   template <class T>
   T velocity_coeff(const PairScalars<T>& g) const {
-    return T(four_nu) * g.r2 * g.F * g.inv_r2_eta2 / g.rho_sum;
+    return T(four_nu) * g.r2 * g.F * g.inv_r2_eta2 * g.inv_rho_sum;
   }
 };
 

@@ -209,7 +209,7 @@ TEST(Diffusion, FourtakasHydrostaticTermMatchesPublishedForm) {
   geo.r2 = 1.0;
   geo.inv_r2_eta2 = 1.0;  // eta = 0
   geo.F = 1.0;            // rate = (rho_a - rho_b - hydro) * r2 F / r2 * m_b / rho_b
-  geo.rho_sum = 2000.0;
+  geo.inv_rho_sum = 1.0 / 2000.0;
   geo.vr = 0.0;
   const Vec<2> gravity(0.0, -g);
   for (Real dz : {-0.03, -0.01, 0.005, 0.02, 0.03}) {

@@ -90,6 +90,27 @@ void expect_list_matches_brute_force(int n, Real radius, Real skin) {
   }
   EXPECT_EQ(listed, pairs);
   EXPECT_GT(pairs, 10L * n);
+  // The upper halves: every fluid-fluid pair exactly once, from its lower
+  // particle, and no partner farther than upper_span() above it.
+  long once = 0, fluid_pairs = 0;
+  int span = 0;
+  for (int a = 0; a < n; ++a) {
+    if (c.kind[a] != ParticleKind::Fluid) {
+      EXPECT_EQ(list.upper(a), list.split(a));
+      continue;
+    }
+    EXPECT_GE(list.upper(a), list.begin(a));
+    EXPECT_LE(list.upper(a), list.split(a));
+    for (auto k = list.begin(a); k < list.split(a); ++k) {
+      const int b = list.neighbors()[k];
+      ++fluid_pairs;
+      EXPECT_EQ(b > a, k >= list.upper(a)) << "pair " << a << "-" << b << " in the wrong half";
+      if (b > a) ++once, span = std::max(span, b - a);
+    }
+  }
+  EXPECT_EQ(2 * once, fluid_pairs);
+  EXPECT_EQ(list.upper_span(), span);
+  EXPECT_GT(span, 0);
 }
 
 TEST(NeighborList, EqualsBruteForce2d) {
