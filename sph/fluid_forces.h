@@ -324,6 +324,8 @@ class FluidForces final : public ForceModel<Dim> {
         vr += v[d] * r[d];
         g_dot_r += gravity[d] * r[d];
       }
+      // The skin's pairs (beyond the support) would add exactly 0: skipped
+      // (measured faster than evaluating them branch-free).
       if (!(r2 < support2)) continue;
       const T rr = std::sqrt(r2);
       const PairScalars<T> g = pair_scalars(kernel, r2, rr, vr, rho_a + rho[b], eta2);

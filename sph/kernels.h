@@ -72,19 +72,20 @@ struct WendlandC2 {
   }
   Real support() const { return two_h; }
 
+  // The support test multiplies (times 1 or 0) rather than selects: a
+  // select compiled as a branch mispredicts on a neighbour list's skin pairs.
   template <class T = Real>
   T W(std::type_identity_t<T> r) const {
     const T q = std::min(r * T(inv_h), T(2));
-    const T t = T(1) - T(0.5) * q;
+    const T t = std::max(T(1) - T(0.5) * q, T(0));
     const T t2 = t * t;
-    return r < T(two_h) ? T(alpha) * t2 * t2 * (T(2) * q + T(1)) : T(0);
+    return T(alpha) * t2 * t2 * (T(2) * q + T(1)) * T(r < T(two_h));
   }
 
   template <class T = Real>
   T grad_factor(std::type_identity_t<T> r) const {
-    const T q = std::min(r * T(inv_h), T(2));
-    const T t = T(1) - T(0.5) * q;
-    return r < T(two_h) ? T(grad_coeff) * t * t * t : T(0);
+    const T t = std::max(T(1) - T(0.5) * (r * T(inv_h)), T(0));
+    return T(grad_coeff) * t * t * t * T(r < T(two_h));
   }
 };
 

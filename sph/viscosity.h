@@ -12,6 +12,7 @@
 // policy here, one line in sph/viscosity_list.def, and its tests.
 #pragma once
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -76,11 +77,11 @@ struct ArtificialViscosity : ViscosityDefaults {
     v.alpha_c_h = o.alpha * o.c0 * o.h;
     return v;
   }
-  // Only approaching pairs (v.r < 0); mu_ab / h = v.r / (r^2 + eta^2).
+  // Only approaching pairs (v.r < 0); mu_ab / h = v.r / (r^2 + eta^2). The
+  // min, not a select: a branch on the sign of v.r mispredicts half the time.
   template <class T>
   T pressure_like(const PairScalars<T>& g) const {
-    const T pi = T(-2 * alpha_c_h) * g.vr * g.inv_r2_eta2 * g.inv_rho_sum;
-    return g.vr < T(0) ? pi : T(0);
+    return T(-2 * alpha_c_h) * std::min(g.vr, T(0)) * g.inv_r2_eta2 * g.inv_rho_sum;
   }
 };
 
