@@ -7,12 +7,13 @@
 
 namespace floatsph {
 
-// rate(g, rho_ab, vol_b, g_dot_r): the pair's share of drho_a/dt, with
-// rho_ab = rho_a - rho_b, vol_b = m_b / rho_b and g_dot_r = gravity . r_ab.
+// rate(g, rho_ab, vol_b, g_dot_r, local_a): the pair's share of drho_a/dt,
+// with rho_ab = rho_a - rho_b, vol_b = m_b / rho_b, g_dot_r = gravity . r_ab
+// and local_a = B / (B + p_a) (Fourtakas' hydrostatic term about p_a).
 struct NoDiffusion {
   static constexpr const char* name = "none";
   template <class T>
-  T rate(const PairScalars<T>&, T, T, T) const {
+  T rate(const PairScalars<T>&, T, T, T, T = T(1)) const {
     return T(0);
   }
 };
@@ -23,15 +24,21 @@ struct MolteniDiffusion {
   static constexpr const char* name = "molteni";
   Real coeff = 0.0;  // 2 delta h c0
   template <class T>
-  T rate(const PairScalars<T>& g, T rho_ab, T vol_b, T) const {
+  T rate(const PairScalars<T>& g, T rho_ab, T vol_b, T, T = T(1)) const {
     return T(coeff) * rho_ab * g.r2 * g.F * g.inv_r2_eta2 * vol_b;
   }
 };
 
 // Fourtakas et al. (2019), Comput. Fluids 190:346: diffuse only the dynamic
 // density, rho minus its hydrostatic part. rho^H_a - rho^H_b follows from the
-// Tait law with p^H_a - p^H_b = rho0 g . r_ab, expanded to second order in
-// x = rho0 g.r_ab / B (|x| ~ 1e-4 over a kernel support), avoiding a pow per pair.
+// Tait law with p^H_a - p^H_b = rho0 g . r_ab. Published, it is expanded about
+// p_a = 0; here about the particle's own pressure p_a (local_a = B/(B + p_a),
+// its value at p_a = 0 being 1): rho^H(p) = rho0 (1 + p/B)^(1/gamma), so
+// rho^H_a - rho^H_b = rho0 (1 + p_a/B)^(1/gamma) (1 - (1 - x')^(1/gamma)),
+// x' = x local_a, x = rho0 g.r_ab / B, to second order in x'. The published
+// form leaves (1 + p/B)^(1 - 1/gamma) - 1 of the hydrostatic gradient, 3 % at
+// the bottom of water 0.2 m deep at c0 = 20 m/s, to be diffused as if it were
+// dynamic: still water's pressure then creeps (docs/stability/FINDINGS.md).
 struct FourtakasDiffusion {
   static constexpr const char* name = "fourtakas";
   Real coeff = 0.0;  // 2 delta h c0
@@ -39,10 +46,11 @@ struct FourtakasDiffusion {
   Real rho0_over_B = 0.0;
   Real inv_gamma = 1.0 / 7.0;
   template <class T>
-  T rate(const PairScalars<T>& g, T rho_ab, T vol_b, T g_dot_r) const {
-    const T x = T(rho0_over_B) * g_dot_r;
-    // rho^H_a - rho^H_b = -rho0 ((1 - x)^(1/gamma) - 1), expanded about p_a = 0 as published.
-    const T hydro = T(rho0 * inv_gamma) * x * (T(1) - T(0.5 * (inv_gamma - 1.0)) * x);
+  T rate(const PairScalars<T>& g, T rho_ab, T vol_b, T g_dot_r, T local_a = T(1)) const {
+    const T x = T(rho0_over_B) * g_dot_r * local_a;
+    // (1 + p_a/B)^(1/gamma) = local_a^(-1/gamma), to first order in p_a/B.
+    const T level = T(1) + T(inv_gamma) * (T(1) / local_a - T(1));
+    const T hydro = T(rho0 * inv_gamma) * level * x * (T(1) - T(0.5 * (inv_gamma - 1.0)) * x);
     return T(coeff) * (rho_ab - hydro) * g.r2 * g.F * g.inv_r2_eta2 * vol_b;
   }
 };

@@ -194,7 +194,8 @@ class FluidForces final : public ForceModel<Dim> {
     x_ = reinterpret_cast<const Real*>(ps.position.data());
     for (int d = 0; d < Dim; ++d) vel_[d].resize(n);
     rho_.resize(n), rho_dev_.resize(n), p_over_rho2_.resize(n), mass_.resize(n), volume_.resize(n);
-    tensile_r_.resize(n);
+    tensile_r_.resize(n), local_.resize(n);
+    const Real B = eos_.B();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
       for (int d = 0; d < Dim; ++d) vel_[d][i] = T(ps.velocity[i][d]);
@@ -208,6 +209,9 @@ class FluidForces final : public ForceModel<Dim> {
       volume_[i] = T(ps.mass[i] / rho);
       // Monaghan (2000) artificial pressure: R_a = eps |p_a| / rho_a^2 where p_a < 0.
       tensile_r_[i] = T(pr2 < 0.0 ? -opt_.tensile_epsilon * pr2 : 0.0);
+      // B / (B + p), for the hydrostatic term about the particle's pressure
+      // (kept finite where p approaches -B).
+      local_[i] = T(B / std::max(B + ps.pressure[i], 0.1 * B));
     }
   }
 
@@ -268,7 +272,8 @@ class FluidForces final : public ForceModel<Dim> {
       acc1 += radial * r[1] + along_v * v[1];
       if constexpr (Dim == 3) acc2 += radial * r[2] + along_v * v[2];
       T rate = mb * vr * g.F;
-      if constexpr (kFluidPair) rate += diff.rate(g, rho_dev_a - rho_dev[b], volume[b], g_dot_r);
+      if constexpr (kFluidPair)
+        rate += diff.rate(g, rho_dev_a - rho_dev[b], volume[b], g_dot_r, local_[a]);
       drho += rate;
       const T mu_ab = std::abs(vr) * g.inv_r2_eta2;
       mu = std::max(mu, mu_ab);
@@ -300,6 +305,8 @@ class FluidForces final : public ForceModel<Dim> {
     }
     const T pr2_a = p_over_rho2_[a], rho_a = rho_[a], rho_dev_a = rho_dev_[a];
     const T tensile_a = tensile_r_[a], mass_a = mass_[a], volume_a = volume_[a];
+    const T local_a = local_[a];
+    const T* local = local_.data();
     const T eta2 = T(eta2_), support2 = T(support2_), inv_w_dp = T(inv_w_dp_);
     const bool tensile = opt_.tensile_correction;
     const bool xsph = opt_.xsph;
@@ -347,8 +354,8 @@ class FluidForces final : public ForceModel<Dim> {
       for (int d = 0; d < Dim; ++d) ab.acc[d] -= mass_a * t[d];
       const T vrF = vr * g.F;
       const T rho_ab = rho_dev_a - rho_dev[b];
-      drho += mb * vrF + diff.rate(g, rho_ab, volume[b], g_dot_r);
-      ab.drho += mass_a * vrF + diff.rate(g, -rho_ab, volume_a, -g_dot_r);
+      drho += mb * vrF + diff.rate(g, rho_ab, volume[b], g_dot_r, local_a);
+      ab.drho += mass_a * vrF + diff.rate(g, -rho_ab, volume_a, -g_dot_r, local[b]);
       const T mu_ab = std::abs(vr) * g.inv_r2_eta2;
       mu = std::max(mu, mu_ab);
       ab.mu = std::max(ab.mu, mu_ab);
@@ -401,7 +408,7 @@ class FluidForces final : public ForceModel<Dim> {
   Real eta2_ = 0.0, inv_w_dp_ = 1.0, support2_ = 0.0, viscous_dt_limit_ = 0.0;
   const Real* x_ = nullptr;
   std::vector<T> vel_[Dim];
-  std::vector<T> rho_, rho_dev_, p_over_rho2_, mass_, volume_, tensile_r_;
+  std::vector<T> rho_, rho_dev_, p_over_rho2_, mass_, volume_, tensile_r_, local_;
   std::vector<Accum> accum_;
   std::vector<T> xsph_accum_;  // Dim per particle
 };

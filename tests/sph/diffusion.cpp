@@ -229,11 +229,51 @@ TEST(Diffusion, FourtakasHydrostaticTermMatchesPublishedForm) {
   }
 }
 
+// About the particle's own pressure p_a (u = p_a / B): the exact Tait
+// difference rho0 ((1 + u)^(1/gamma) - (1 + u - x)^(1/gamma)) to second order;
+// the form about p = 0 misses it by about (1 + u)^(1 - 1/gamma) - 1 of itself.
+TEST(Diffusion, FourtakasHydrostaticTermAboutTheParticlesPressure) {
+  FourtakasDiffusion f;
+  f.coeff = 1.0;
+  f.rho0 = 1000.0;
+  f.inv_gamma = 1.0 / 7.0;
+  const Real c0 = 20.0, g = 9.81;
+  const Real B = c0 * c0 * f.rho0 / 7.0;
+  f.rho0_over_B = f.rho0 / B;
+  PairScalars<Real> geo;
+  geo.r2 = 1.0;
+  geo.inv_r2_eta2 = 1.0;
+  geo.F = 1.0;
+  geo.inv_rho_sum = 1.0 / 2000.0;
+  geo.vr = 0.0;
+  const Vec<2> gravity(0.0, -g);
+  for (Real u : {0.01, 0.035, 0.1}) {
+    for (Real dz : {-0.03, 0.02}) {
+      const Vec<2> r(0.004, dz);
+      const Real x = f.rho0_over_B * gravity.dot(r);
+      const Real local = 1.0 / (1.0 + u);
+      const Real hydro = -f.rate(geo, 0.0, 1.0, gravity.dot(r), local);
+      const Real published = -f.rate(geo, 0.0, 1.0, gravity.dot(r));
+      const Real exact = f.rho0 * (std::pow(1.0 + u, 1.0 / 7.0) - std::pow(1.0 + u - x, 1.0 / 7.0));
+      // Second order in x, first in u for the level: 0.1 u^2 of the term.
+      const Real tol = 2.0 * f.rho0 * std::abs(x * x * x) + 0.1 * u * u * std::abs(exact);
+      EXPECT_NEAR(hydro, exact, tol) << "u " << u << " dz " << dz;
+      EXPECT_GT(std::abs(published - exact), 10.0 * tol) << "u " << u << " dz " << dz;
+      EXPECT_NEAR(published / exact, std::pow(1.0 + u, 1.0 - 1.0 / 7.0), 0.01 * u);
+    }
+  }
+}
+
 // Reference Fourtakas rates computed here, pair by pair, with the exact
-// (un-expanded) published hydrostatic term; sign = +1 for the published
-// orientation, -1 for a and b swapped (what density_diffusion.h expands).
+// (un-expanded) hydrostatic term; sign = +1 for the published orientation, -1
+// for a and b swapped; about_pa: about the particle's own pressure p_a (what
+// density_diffusion.h expands), else about p = 0 (as published).
 std::vector<Real> reference_fourtakas(const ParticleSet<2>& ps, const SchemeOptions<2>& o,
-                                      Real sign) {
+                                      Real sign, bool about_pa = false) {
+  TaitEquationOfState eos;
+  eos.rho0 = o.rho0;
+  eos.c0 = o.c0;
+  eos.gamma = o.gamma;
   const WendlandC2<2> W(o.h);
   NeighborGrid<2> grid(2.0 * o.h);
   grid.build(ps.position);
@@ -243,7 +283,10 @@ std::vector<Real> reference_fourtakas(const ParticleSet<2>& ps, const SchemeOpti
   for (int a = 0; a < static_cast<int>(ps.size()); ++a)
     grid.for_each_neighbor(a, ps.position, [&](int b, const Vec<2>& r, Real r2) {
       const Real F = W.grad_factor(std::sqrt(r2));
-      const Real hydro = -sign * o.rho0 * (std::pow(1.0 + sign * k * r[1], 1.0 / o.gamma) - 1.0);
+      const Real u = about_pa ? eos.pressure(ps.density[a]) / eos.B() : 0.0;
+      const Real hydro =
+          -sign * o.rho0 *
+          (std::pow(1.0 + u + sign * k * r[1], 1.0 / o.gamma) - std::pow(1.0 + u, 1.0 / o.gamma));
       out[a] += C * (ps.density[a] - ps.density[b] - hydro) * r2 * F / (r2 + eta2) * ps.mass[b] /
                 ps.density[b];
     });
@@ -269,7 +312,8 @@ HydroRates summarise(const ParticleSet<2>& ps, const std::vector<Real>& rate, Re
 // Fourtakas should almost not. What the published form leaves is its
 // linearisation of the Tait law about p = 0: (1 + p/B)^(1/gamma - 1) - 1 ~
 // -(6/7) p/B at depth (4.4 % at the bottom here), nearly nothing near the top,
-// and in the interior a small fraction of Molteni's curvature term.
+// and in the interior a small fraction of Molteni's curvature term. The form
+// about the particle's own pressure (floatsph's) leaves almost nothing.
 // (A wrong-sign second-order term once left a depth-independent -0.21
 // kg/m3/s in the interior, 1.5 x Molteni's; this test caught it.)
 TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
@@ -287,16 +331,17 @@ TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
   const auto df = test::evaluate(opt, pf);
   const auto published = reference_fourtakas(base, opt, +1.0);
   const auto swapped = reference_fourtakas(base, opt, -1.0);
+  const auto about_pa = reference_fourtakas(base, opt, +1.0, true);
 
   const HydroRates m = summarise(base, dm.density_rate, H);
   const HydroRates f = summarise(base, df.density_rate, H);
   const HydroRates p = summarise(base, published, H);
   // Interior: at least one kernel support (2h) from the top and the bottom.
-  Real worst_f = 0.0, worst_p = 0.0, worst_published_match = 0.0;
+  Real worst_f = 0.0, worst_p = 0.0, worst_match = 0.0, published_gap = 0.0;
   for (std::size_t a = 0; a < base.size(); ++a) {
     const Real z = base.position[a][1];
-    worst_published_match =
-        std::max(worst_published_match, std::abs(df.density_rate[a] - published[a]));
+    worst_match = std::max(worst_match, std::abs(df.density_rate[a] - about_pa[a]));
+    published_gap = std::max(published_gap, std::abs(about_pa[a] - published[a]));
     if (z < 2.0 * kH || z > H - 2.0 * kH) continue;
     worst_f = std::max(worst_f, std::abs(df.density_rate[a] / dm.density_rate[a]));
     worst_p = std::max(worst_p, std::abs(published[a] / dm.density_rate[a]));
@@ -308,9 +353,11 @@ TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
       "(published form %.3g); interior max |F/M| %.3g (published form %.3g)\n",
       m.max_all, f.max_all, f.max_all / m.max_all, lin_bottom, f.max_upper / m.max_upper,
       p.max_upper / m.max_upper, worst_f, worst_p);
-  // The model reproduces the published form pair by pair (up to the O(x^3)
-  // expansion error); the swapped form differs, so the check can fail.
-  EXPECT_LT(worst_published_match, 1e-4 * m.max_all);
+  // The model reproduces the form about p_a pair by pair up to its expansion
+  // error (measured 1.4e-4 of Molteni's largest rate, at the bottom); the
+  // published form differs from it by 100 times more, so the check can fail.
+  EXPECT_LT(worst_match, 2e-4 * m.max_all);
+  EXPECT_GT(published_gap, 1e-2 * m.max_all);
   Real swapped_gap = 0.0;
   for (std::size_t a = 0; a < base.size(); ++a)
     swapped_gap = std::max(swapped_gap, std::abs(swapped[a] - published[a]));
@@ -321,9 +368,10 @@ TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
   EXPECT_LT(worst_p, 0.25);
 
   EXPECT_GT(m.max_all, 1.0);  // kg/m3/s: Molteni is far from zero
-  EXPECT_LT(f.max_all, 0.06 * m.max_all);
-  EXPECT_LT(f.max_upper, 1e-3 * m.max_upper);
-  EXPECT_LT(worst_f, 0.25);
+  // Tighter for the form about p_a: measured 1.4e-4, 1.2e-6 and 1.2e-4.
+  EXPECT_LT(f.max_all, 1e-3 * m.max_all);
+  EXPECT_LT(f.max_upper, 1e-4 * m.max_upper);
+  EXPECT_LT(worst_f, 2e-3);
 }
 
 }  // namespace

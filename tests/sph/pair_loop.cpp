@@ -126,8 +126,10 @@ Derivatives<Dim> brute_force(const SchemeOptions<Dim>& o, const ParticleSet<Dim>
         Real rho_ab = rho_a - rho_b;
         if (o.diffusion == DiffusionType::Fourtakas) {
           // Fourtakas et al. (2019): minus the hydrostatic difference, to second order.
-          const Real x = o.rho0 / B * o.gravity.dot(r);
-          rho_ab -= o.rho0 / o.gamma * x * (1.0 - 0.5 * (1.0 / o.gamma - 1.0) * x);
+          // About p_a: x' = x B / (B + p_a), level (1 + p_a/B)^(1/gamma) to first order.
+          const Real x = o.rho0 / B * o.gravity.dot(r) * B / (B + p[a]);
+          const Real level = 1.0 + p[a] / B / o.gamma;
+          rho_ab -= o.rho0 / o.gamma * level * x * (1.0 - 0.5 * (1.0 / o.gamma - 1.0) * x);
         }
         if (o.diffusion != DiffusionType::None)
           drho += coeff * rho_ab * rr * rr * F / (rr * rr + eta2) * mb / rho_b;
