@@ -3,9 +3,12 @@
 // scheme.precision), fixed at compile time.
 //   dv_a/dt   = -sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2 + Pi_ab) grad_a W_ab + visc + g
 //   drho_a/dt =  sum_b m_b v_ab . grad_a W_ab + diffusion
-// Fluid particles gather from all neighbours; boundary particles gather from
-// fluid neighbours only (their density rate with DBC, and for body shells the
-// fluid force, the exact negative of what they exert on the fluid).
+// Each fluid-fluid pair is evaluated once, by its particle of lower index,
+// which adds the partner's share to the partner (sum_fluid_pairs_once).
+// Fluid-solid pairs are gathered from both sides: fluid particles from their
+// solid neighbours, boundary particles from their fluid neighbours (their
+// density rate with DBC, and for body shells the fluid force, the exact
+// negative of what they exert on the fluid).
 //
 // The pairs come from the neighbour list (sph/neighbor_list.h), split into
 // fluid-fluid and fluid-solid parts, so each inner loop has no kind test; the
@@ -110,7 +113,7 @@ class FluidForces final : public ForceModel<Dim> {
                              b2 = list.end(a);
           if (kind == ParticleKind::Fluid) {
             sum_fluid_pairs_once(a, nb + bu, b1 - bu, s);
-            sum_pairs<false>(a, nb + b1, b2 - b1, solid_visc, s);
+            sum_solid_pairs(a, nb + b1, b2 - b1, solid_visc, s);
             Accum& acc = accum_[a];
             for (int d = 0; d < Dim; ++d) acc.acc[d] += s.acc[d];
             acc.drho += s.drho;
@@ -119,7 +122,7 @@ class FluidForces final : public ForceModel<Dim> {
               for (int d = 0; d < Dim; ++d) xsph_accum_[a * Dim + d] += s.xsph[d];
           } else if (dbc || kind == ParticleKind::Body) {
             // A wall (DBC) or body particle: its fluid neighbours only.
-            sum_pairs<false>(a, nb + b0, b1 - b0, solid_visc, s);
+            sum_solid_pairs(a, nb + b0, b1 - b0, solid_visc, s);
             if constexpr (Viscosity::has_stress)
               add_stress(ps, a, nb + b0, b1 - b0, opt_.boundary_viscosity_factor, s);
             if (dbc) out.density_rate[a] = static_cast<Real>(s.drho);
@@ -215,45 +218,37 @@ class FluidForces final : public ForceModel<Dim> {
     }
   }
 
-  // Adds the pairs of a with the neighbours nb[0, count). kFluidPair: both
-  // are fluid (density diffusion and XSPH apply); visc_scale multiplies the
-  // viscous terms (the boundary factor for a fluid-solid pair, 1 otherwise).
-  // Every term is per unit mass of b and antisymmetric in (a, b).
-  template <bool kFluidPair>
-  void sum_pairs(int a, const int* nb, std::int64_t count, T visc_scale, PairSums& s) const {
+  // Adds the fluid-solid pairs of a with the neighbours nb[0, count) (a fluid
+  // particle's solid neighbours, or a solid's fluid ones), gathered from a's
+  // side: no density diffusion or XSPH; visc_scale (the boundary factor)
+  // multiplies the viscous terms. Every term is per unit mass of b and
+  // antisymmetric in (a, b).
+  void sum_solid_pairs(int a, const int* nb, std::int64_t count, T visc_scale, PairSums& s) const {
     const Real* x = x_;
     Real xa[Dim];
-    T va[Dim], gravity[Dim];
-    for (int d = 0; d < Dim; ++d) {
-      xa[d] = x[a * Dim + d];
-      va[d] = vel_[d][a];
-      gravity[d] = T(opt_.gravity[d]);
-    }
-    const T pr2_a = p_over_rho2_[a], rho_a = rho_[a], rho_dev_a = rho_dev_[a];
-    const T tensile_a = tensile_r_[a];
+    T va[Dim];
+    for (int d = 0; d < Dim; ++d) xa[d] = x[a * Dim + d], va[d] = vel_[d][a];
+    const T pr2_a = p_over_rho2_[a], rho_a = rho_[a], tensile_a = tensile_r_[a];
     const T eta2 = T(eta2_), support2 = T(support2_), inv_w_dp = T(inv_w_dp_);
     const bool tensile = opt_.tensile_correction;
-    const bool xsph = kFluidPair && opt_.xsph;
-    // Local copies of the kernel and the policies, so that their
-    // coefficients are loop invariants held in registers.
+    // Local copies of the kernel and the policy, so that their coefficients
+    // are loop invariants held in registers.
     const Kernel kernel = kernel_;
-    const Diffusion diff = diff_;
     const LocalCopy<Viscosity> visc(visc_);
     const T* vel[Dim];
     for (int d = 0; d < Dim; ++d) vel[d] = vel_[d].data();
-    const T *rho = rho_.data(), *rho_dev = rho_dev_.data(), *pr2 = p_over_rho2_.data();
-    const T *mass = mass_.data(), *volume = volume_.data(), *tens = tensile_r_.data();
-    T acc0 = 0, acc1 = 0, acc2 = 0, drho = 0, mu = 0, xs0 = 0, xs1 = 0, xs2 = 0;
+    const T *rho = rho_.data(), *pr2 = p_over_rho2_.data(), *mass = mass_.data();
+    const T* tens = tensile_r_.data();
+    T acc0 = 0, acc1 = 0, acc2 = 0, drho = 0, mu = 0;
     for (std::int64_t k = 0; k < count; ++k) {
       const int b = nb[k];
       T r[Dim], v[Dim];
-      T r2 = 0, vr = 0, g_dot_r = 0;
+      T r2 = 0, vr = 0;
       for (int d = 0; d < Dim; ++d) {
         r[d] = T(xa[d] - x[b * Dim + d]);
         v[d] = va[d] - vel[d][b];
         r2 += r[d] * r[d];
         vr += v[d] * r[d];
-        g_dot_r += gravity[d] * r[d];
       }
       // The skin's pairs (beyond the support) would add exactly 0: skipped.
       if (!(r2 < support2)) continue;
@@ -271,21 +266,11 @@ class FluidForces final : public ForceModel<Dim> {
       acc0 += radial * r[0] + along_v * v[0];
       acc1 += radial * r[1] + along_v * v[1];
       if constexpr (Dim == 3) acc2 += radial * r[2] + along_v * v[2];
-      T rate = mb * vr * g.F;
-      if constexpr (kFluidPair)
-        rate += diff.rate(g, rho_dev_a - rho_dev[b], volume[b], g_dot_r, local_[a]);
-      drho += rate;
-      const T mu_ab = std::abs(vr) * g.inv_r2_eta2;
-      mu = std::max(mu, mu_ab);
-      if (xsph) {
-        const T w = T(2) * mb * g.inv_rho_sum * kernel.template W<T>(rr);
-        xs0 -= w * v[0];
-        xs1 -= w * v[1];
-        if constexpr (Dim == 3) xs2 -= w * v[2];
-      }
+      drho += mb * vr * g.F;
+      mu = std::max(mu, std::abs(vr) * g.inv_r2_eta2);
     }
-    const T acc[3] = {acc0, acc1, acc2}, xs[3] = {xs0, xs1, xs2};
-    for (int d = 0; d < Dim; ++d) s.acc[d] += acc[d], s.xsph[d] += xs[d];
+    const T acc[3] = {acc0, acc1, acc2};
+    for (int d = 0; d < Dim; ++d) s.acc[d] += acc[d];
     s.drho += drho;
     s.mu = std::max(s.mu, mu);
   }
