@@ -1,8 +1,9 @@
 // Cell-linked neighbour search. It never owns particle data: build() takes
 // the positions, bins them into cells of the kernel support size with a
 // counting sort, and for_each_neighbor() visits every point within the
-// support radius of a given point. Cells along x are contiguous in the
-// sorted order, so each row of neighbouring cells is one contiguous range.
+// support radius of a given point. Cells along one axis are contiguous in
+// the sorted order, so each row of neighbouring cells is one contiguous
+// range; the axis with the most cells varies slowest.
 #pragma once
 
 #include <algorithm>
@@ -47,11 +48,22 @@ class NeighborGrid {
     }
     if (n == 0) lo_.setZero(), hi.setZero();
     check_cell_count(n, hi, finite);
-    std::int64_t total = 1;
-    for (int d = 0; d < Dim; ++d) {
+    for (int d = 0; d < Dim; ++d)
       dims_[d] = static_cast<int>(std::floor((hi[d] - lo_[d]) * inv_cell_)) + 1;
-      stride_[d] = total;
-      total *= dims_[d];
+    // The axis with the most cells varies slowest: the particles within reach
+    // of one (the cells of a plane, in 2D a row, either side) are then fewest,
+    // which keeps a pair loop's working set small and the index distance of
+    // its pairs short. The others keep their order; the first is the row.
+    int slowest = 0;
+    for (int d = 1; d < Dim; ++d)
+      if (dims_[d] > dims_[slowest]) slowest = d;
+    for (int d = 0, k = 0; d < Dim; ++d)
+      if (d != slowest) axis_[k++] = d;
+    axis_[Dim - 1] = slowest;
+    std::int64_t total = 1;
+    for (int k = 0; k < Dim; ++k) {
+      stride_[axis_[k]] = total;
+      total *= dims_[axis_[k]];
     }
     cell_of_.resize(n);
     cell_start_.assign(static_cast<std::size_t>(total) + 1, 0);
@@ -82,7 +94,9 @@ class NeighborGrid {
   void for_each_near_point(const Vec<Dim>& p, const std::vector<Vec<Dim>>& x, Fn&& fn) const {
     int c[Dim];
     for (int d = 0; d < Dim; ++d) c[d] = static_cast<int>(std::floor((p[d] - lo_[d]) * inv_cell_));
-    const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, dims_[0] - 1);
+    // Rows of cells along axis_[0] are contiguous in the sorted order.
+    const int row = axis_[0];
+    const int x0 = std::max(c[row] - 1, 0), x1 = std::min(c[row] + 1, dims_[row] - 1);
     if (x0 > x1) return;
     auto visit_row = [&](std::int64_t row_base) {
       const std::int64_t b = cell_start_[row_base + x0], e = cell_start_[row_base + x1 + 1];
@@ -93,13 +107,15 @@ class NeighborGrid {
         if (r2 < radius2_) fn(j, r, r2);
       }
     };
+    const int u = axis_[1];
     if constexpr (Dim == 2) {
-      for (int z = std::max(c[1] - 1, 0); z <= std::min(c[1] + 1, dims_[1] - 1); ++z)
-        visit_row(z * stride_[1]);
+      for (int z = std::max(c[u] - 1, 0); z <= std::min(c[u] + 1, dims_[u] - 1); ++z)
+        visit_row(z * stride_[u]);
     } else {
-      for (int z = std::max(c[2] - 1, 0); z <= std::min(c[2] + 1, dims_[2] - 1); ++z)
-        for (int y = std::max(c[1] - 1, 0); y <= std::min(c[1] + 1, dims_[1] - 1); ++y)
-          visit_row(z * stride_[2] + y * stride_[1]);
+      const int w = axis_[2];
+      for (int z = std::max(c[w] - 1, 0); z <= std::min(c[w] + 1, dims_[w] - 1); ++z)
+        for (int y = std::max(c[u] - 1, 0); y <= std::min(c[u] + 1, dims_[u] - 1); ++y)
+          visit_row(z * stride_[w] + y * stride_[u]);
     }
   }
 
@@ -138,6 +154,7 @@ class NeighborGrid {
   Real radius_ = 1.0, radius2_ = 1.0, inv_cell_ = 1.0;
   Vec<Dim> lo_ = Vec<Dim>::Zero();
   int dims_[Dim] = {};
+  int axis_[Dim] = {};  // axes from the fastest-varying (rows) to the slowest
   std::int64_t stride_[Dim] = {};
   std::vector<std::int64_t> cell_of_;
   std::vector<std::int64_t> cell_start_;
