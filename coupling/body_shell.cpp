@@ -50,15 +50,39 @@ std::vector<char> displaced_fluid(const std::vector<Real>& d, const ShellPlaceme
 
 namespace {
 
+// How deep along the inward normal of `sp` (up to `depth`) sp stays the
+// nearest surface point: where the ray meets the medial axis (the middle of
+// a part thinner than 2 depth, the bisector of a corner). Along the ray
+// sd(x) + s >= 0, with equality up to that depth and not beyond.
+Real depth_reached(const Shape& shape, const SurfacePoint& sp, Real depth, Real dp) {
+  const Real tol = 1e-9 * dp;
+  auto nearest = [&](Real s) {
+    return shape.signed_distance(sp.position - s * sp.normal) + s <= tol;
+  };
+  if (nearest(depth)) return depth;
+  Real lo = 0.0, hi = depth;
+  for (int it = 0; it < 40; ++it) {
+    const Real mid = 0.5 * (lo + hi);
+    (nearest(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 void surface_shell(const Shape& shape, const Vec3& com, const ShellPlacement& p, BodyShell& s) {
   const std::vector<SurfacePoint> outer = shape.sample_surface(p.dp);
   std::vector<Vec3> points, normals;
   for (int l = 0; l < p.layers; ++l) {
     const Real depth = (l + 0.5) * p.dp;
     for (const auto& sp : outer) {
-      const Vec3 q = sp.position - depth * sp.normal;
-      // Skip points that crossed into the other side of a thin part.
-      if (std::abs(shape.signed_distance(q) + depth) > 0.5 * p.dp) continue;
+      Vec3 q = sp.position - depth * sp.normal;
+      // A point that crossed into the other side of a thin part, or far past
+      // a corner's bisector, goes back along its normal to the medial axis:
+      // the particles then fill a thin part and reach into an acute corner
+      // (dropped, a 30 deg wedge's shell ended 1.5 dp short of its top
+      // corners at coarse dp). Where the part is thick it lands on a point
+      // of a shallower layer and is merged below.
+      if (std::abs(shape.signed_distance(q) + depth) > 0.5 * p.dp)
+        q = sp.position - depth_reached(shape, sp, depth, p.dp) * sp.normal;
       points.push_back(q);
       normals.push_back(sp.normal);
     }
@@ -68,16 +92,21 @@ void surface_shell(const Shape& shape, const Vec3& com, const ShellPlacement& p,
   // small curved bodies (the same number of points on a smaller offset
   // surface): keep the first (outer layers first) of any points closer than
   // dp/2, so that each particle's mass rho0 dp^Dim stands for about its
-  // share of the shell's volume.
+  // share of the shell's volume. A point is dropped only for a KEPT point
+  // nearby: checked against every earlier point, a ring whose points are
+  // under dp/2 apart lost all but one (a circle 6 dp across kept 1 of the
+  // 19 points of its layer at 1.5 dp, and fluid got through the outer one).
   const Real merge = 0.5 * p.dp;
   NeighborGrid<3> grid(merge);
   grid.build(points);
+  std::vector<char> kept(points.size(), 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
     bool duplicate = false;
     grid.for_each_near_point(points[i], points, [&](int j, const Vec<3>&, Real) {
-      if (static_cast<std::size_t>(j) < i) duplicate = true;
+      if (static_cast<std::size_t>(j) < i && kept[j]) duplicate = true;
     });
     if (duplicate) continue;
+    kept[i] = 1;
     s.local.push_back(points[i] - com);
     s.normal.push_back(normals[i]);
   }

@@ -38,8 +38,10 @@ struct ShellPlacement {
 // Builds the shell of `shape` whose centre of mass (shape coordinates) is
 // `com`, placed at world pose (c, R). Surface layout: layers at depths
 // (l + 1/2) dp inside the surface along the normal, outer points evenly
-// spaced (of points closer than dp/2, as two faces put along an edge, only
-// the first is kept); lattice layout: the fluid-lattice nodes within `layers` dp
+// spaced; a point that would pass the medial axis of a thin part or of an
+// acute corner by over dp/2 is put on it instead; of points closer than
+// dp/2 (two faces along an edge), only the first kept one counts (a point
+// is dropped for a kept point only); lattice layout: the fluid-lattice nodes within `layers` dp
 // inside the surface (the seed study's choice), normals from the closest
 // surface point.
 BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,

@@ -83,6 +83,84 @@ TEST(BodyShell, ParticlesApartAndElementsClosed) {
   }
 }
 
+// Circles 6, 8 and 12 dp across: every layer of the surface shell keeps its
+// points down to dp/2 apart. Merging against every earlier point (kept or
+// not) emptied a ring whose points lie under dp/2 apart: the 6 dp circle
+// kept 1 of 19 points at 1.5 dp deep (the fluid got through its outer ring,
+// issue #11) and the 8 dp circle 1 of 25 at 2.5 dp.
+TEST(BodyShell, SmallCircleKeepsItsInnerLayers) {
+  struct Case {
+    Real radius_dp;
+    int layer_count[3];  // shell particles at depth 0.5, 1.5, 2.5 dp
+  };
+  // Ring of n = round(2 pi R / dp) points at radius r: spacing 2 pi r / n;
+  // the points kept at dp/2 apart: all where that is >= dp/2, every other
+  // one where it is just under, 4 on the ring of radius dp/2.
+  const Case cases[] = {{3.0, {19, 9, 4}}, {4.0, {25, 25, 12}}, {6.0, {38, 38, 38}}};
+  for (const Case& c : cases) {
+    const Shape circle = Shape::circle_2d(c.radius_dp * dp);
+    const BodyShell s =
+        build_shell(circle, Vec3::Zero(), Vec3(0.3, 0.0, 0.3), Eigen::Quaterniond::Identity(),
+                    placement(ShellLayout::Surface, 2));
+    int count[3] = {0, 0, 0};
+    for (const Vec3& x : s.local) {
+      const Real depth = c.radius_dp - x.norm() / dp;  // in dp
+      const int layer = static_cast<int>(std::lround(depth - 0.5));
+      ASSERT_NEAR(depth, layer + 0.5, 1e-9);
+      ASSERT_TRUE(layer >= 0 && layer < 3);
+      ++count[layer];
+    }
+    std::printf(
+        "[ measured ] circle %.0f dp across: %d / %d / %d shell particles at 0.5 / 1.5 / "
+        "2.5 dp deep (%.1f dp^2 of body)\n",
+        2 * c.radius_dp, count[0], count[1], count[2],
+        std::numbers::pi * c.radius_dp * c.radius_dp);
+    for (int l = 0; l < 3; ++l) EXPECT_EQ(count[l], c.layer_count[l]) << "layer " << l;
+    EXPECT_GE(closest_pair(s), 0.5 * dp);
+  }
+}
+
+// A 30 deg wedge (breadth 0.24 m) at dp = 0.04, 0.02, 0.01 m: every point
+// of its outline lies within dp of a shell particle (0.71 dp is the
+// distance midway between two outer particles of a flat face), the acute top
+// corners too (dropping the offset points past a corner's bisector left them
+// 1.58 dp (1.80 at dp 0.04) from the shell; at dp 0.02 the shell spanned
+// x = -0.09..0.09 of -0.12..0.12), and the surface layer lies inside the body.
+TEST(BodyShell, WedgeShellCoversItsCorners) {
+  const Shape wedge = Shape::wedge_2d(0.24, 30.0);
+  const Vec3 com = wedge.centroid();
+  for (const Real h : {0.04, 0.02, 0.01}) {
+    ShellPlacement p = placement(ShellLayout::Surface, 2);
+    p.dp = h;
+    const BodyShell s =
+        build_shell(wedge, com, Vec3(0.4, 0.0, 0.3), Eigen::Quaterniond::Identity(), p);
+    const Polygon2& outline = wedge.outline();
+    Real worst = 0.0, x_lo = 1e30, x_hi = -1e30;
+    for (const Vec3& x : s.local) {
+      const Vec3 q = x + com;
+      EXPECT_LE(wedge.signed_distance(q), 1e-12);
+      EXPECT_NEAR(s.normal[&x - s.local.data()].norm(), 1.0, 1e-12);
+      x_lo = std::min(x_lo, q.x()), x_hi = std::max(x_hi, q.x());
+    }
+    for (std::size_t e = 0; e < outline.size(); ++e) {
+      const Vec<2> a = outline[e], b = outline[(e + 1) % outline.size()];
+      for (int k = 0; k <= 400; ++k) {
+        const Vec3 on = to_world3<2>(Vec<2>(a + (k / 400.0) * (b - a)));
+        Real nearest = 1e30;
+        for (const Vec3& x : s.local) nearest = std::min(nearest, (x + com - on).norm());
+        worst = std::max(worst, nearest);
+      }
+    }
+    std::printf(
+        "[ measured ] 30 deg wedge, breadth 0.24 m, dp %.2f: %zu shell particles spanning "
+        "x %.3f..%.3f of -0.12..0.12; outline point farthest from the shell %.2f dp\n",
+        h, s.local.size(), x_lo, x_hi, worst / h);
+    EXPECT_LT(worst, 1.0 * h);
+    EXPECT_LT(x_lo, -0.12 + 0.75 * h);
+    EXPECT_GT(x_hi, 0.12 - 0.75 * h);
+  }
+}
+
 // The displaced fluid of a circle of radius 6-10 dp at 200 random places on
 // the lattice, against pi R^2: within a fraction of a percent for the
 // surface layout (the volume-matched removal), while the lattice layout's
@@ -121,10 +199,15 @@ TEST(BodyShell, DisplacedFluidMatchesTheVolume) {
 
 // Through the scene factory: fluid removed where the body is, shell
 // particles at the hydrostatic density below the still-water level, and on
-// the lattice no fluid node left on a shell node.
+// the lattice no fluid node left on a shell node. Surface layout: no fluid
+// particle closer to a shell particle than its depth under the surface less
+// 0.1 dp, i.e. 0.4 dp from the layer dp/2 deep; the particles in the acute
+// top corners lie shallower (the wedge is thinner than dp there), so the
+// fluid beside them is nearer (0.37 dp from one 0.13 dp deep).
 TEST(BodyShell, FactoryPlacesShellsAndClearsFluid) {
   for (const char* layout : {"surface", "lattice"}) {
     SCOPED_TRACE(layout);
+    const bool lattice = std::string(layout) == "lattice";
     test::CoupledRun<2> run(std::string(R"(
 dimension: 2
 time: {end: 1}
@@ -139,21 +222,34 @@ bodies:
   - {shape: {type: wedge, breadth: 0.2, deadrise_deg: 30}, position: [0.2513, 0.2487],
      angle_deg: 10, density: 400, shell: {placement: )") + layout + "}}\n");
     const auto& ps = run.particles();
-    Real closest = 1e30, worst_rho = 0.0;
+    const Shape wedge = Shape::wedge_2d(0.2, 30.0);
+    const RigidPose pose = run.bodies->pose_at(0, 0.0);
+    Real closest = 1e30, worst_margin = 1e30, shallowest = 1e30, worst_rho = 0.0;
     const TaitEquationOfState eos{1000.0, 20.0, 7.0};
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (ps.kind[i] != ParticleKind::Body) continue;
       // Still-water level 0.3: hydrostatic density below it, rho0 above.
       const Real depth = std::max(0.0, 0.3 - ps.position[i][1]);
       worst_rho = std::max(worst_rho, std::abs(ps.density[i] - eos.density(1000 * 9.81 * depth)));
+      const Vec3 local = pose.rotation.transpose() * (to_world3<2>(ps.position[i]) - pose.center);
+      const Real under = -wedge.signed_distance(local + wedge.centroid());
+      Real nearest = 1e30;
       for (std::size_t j = 0; j < ps.size(); ++j)
         if (ps.kind[j] == ParticleKind::Fluid)
-          closest = std::min(closest, (ps.position[i] - ps.position[j]).norm());
+          nearest = std::min(nearest, (ps.position[i] - ps.position[j]).norm());
+      closest = std::min(closest, nearest);
+      shallowest = std::min(shallowest, under);
+      worst_margin = std::min(worst_margin, nearest - (under - 0.1 * 0.01));
     }
     std::printf("[ measured ] factory, wedge turned 10 deg, %s shell: closest fluid particle "
-                "%.3f dp from the shell; shell density off hydrostatic by %.2e kg/m3 at most\n",
-                layout, closest / 0.01, worst_rho);
-    EXPECT_GT(closest, (std::string(layout) == "lattice" ? 0.999 : 0.4) * 0.01);
+                "%.3f dp from the shell (shallowest shell particle %.3f dp deep; smallest "
+                "distance to the fluid less (depth - 0.1 dp) %.3f dp); shell density off "
+                "hydrostatic by %.2e kg/m3 at most\n",
+                layout, closest / 0.01, shallowest / 0.01, worst_margin / 0.01, worst_rho);
+    if (lattice)
+      EXPECT_GT(closest, 0.999 * 0.01);
+    else
+      EXPECT_GT(worst_margin, 0.0);
     EXPECT_LT(worst_rho, 0.05);  // the level of the shell's lattice column (within dp/2)
   }
 }
