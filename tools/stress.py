@@ -348,13 +348,13 @@ def select(args):
 
 
 # Quick rows that fail one check for a known, unfixed reason, with that
-# check's text as the figures print it: modern's surface shells let 2-6
-# fluid particles in at 6-12 particles across (FINDINGS.md, "Fluid inside
-# bodies"); everything else about these rows must still pass.
+# check's text as the figures print it; everything else about these rows
+# must still pass. The 30 deg wedge's count of fluid inside is mostly the
+# diagnostic's: beyond an acute corner, fluid outside the inclined face lies
+# behind the deck's outer particles, the only ones within 2 h (FINDINGS.md,
+# "Fluid inside bodies": against the true outline at most 1 particle,
+# 0.6 dp in, where the diagnostic reads 5).
 KNOWN_QUICK_DEFECTS = {
-    "light_pw_rb025_i01_modern": "fluid inside bodies",
-    "light_pw_rb025_i10_modern": "fluid inside bodies",
-    "entry_cyl7800_v06_modern": "fluid inside bodies",
     "entry_wedge30_v06_modern": "fluid inside bodies",
 }
 
