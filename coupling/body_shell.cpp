@@ -71,6 +71,7 @@ Real depth_reached(const Shape& shape, const SurfacePoint& sp, Real depth, Real 
 void surface_shell(const Shape& shape, const Vec3& com, const ShellPlacement& p, BodyShell& s) {
   const std::vector<SurfacePoint> outer = shape.sample_surface(p.dp);
   std::vector<Vec3> points, normals;
+  int regular = 0;  // points within dp/2 of their layer's depth
   for (int l = 0; l < p.layers; ++l) {
     const Real depth = (l + 0.5) * p.dp;
     for (const auto& sp : outer) {
@@ -83,10 +84,16 @@ void surface_shell(const Shape& shape, const Vec3& com, const ShellPlacement& p,
       // of a shallower layer and is merged below.
       if (std::abs(shape.signed_distance(q) + depth) > 0.5 * p.dp)
         q = sp.position - depth_reached(shape, sp, depth, p.dp) * sp.normal;
+      else
+        ++regular;
       points.push_back(q);
       normals.push_back(sp.normal);
     }
   }
+  // A body with no point at its layer's depth (a circle under dp/4 in
+  // radius) is too small for dp: its shell stays empty (the caller's error),
+  // rather than a particle or two on its medial axis.
+  if (regular == 0) return;
   // Two faces meeting at an edge put points at one place (the layers of a
   // box's faces cross there), and inner layers crowd near corners and on
   // small curved bodies (the same number of points on a smaller offset
