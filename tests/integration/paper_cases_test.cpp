@@ -271,8 +271,9 @@ TEST(PaperCases, WedgeFreeFallCoarseModernMomentumAndPressure) {
 // c0 = 70 m/s), modern, dp 10 mm: the mean F/(rho V^2 h) over the scene's
 // self-similar window lies between von Karman (9.42) and Wagner (23.25) and
 // within 20 % of the modified Logvinovich model's 15.09 (Korobkin 2004;
-// tools/floatsph_validation/slamming_theory.py). Measured at this dp: 13.46
-// (-10.8 %); at the study dp 2.5 mm, +1.0 %.
+// tools/floatsph_validation/slamming_theory.py). Measured at this dp: 13.62
+// (-9.7 %; 13.46 before the surface shell reached into the top corners); at
+// the study dp 2.5 mm, +1.0 % (before that change).
 TEST(PaperCases, WedgeForced30CoarseModernFollowsLogvinovich) {
   const double dp = 0.01, V = 2.0, b = 0.6, beta = 30 * kPi / 180, surface = 0.6;
   const double keel_offset = 2.0 / 3.0 * 0.5 * b * std::tan(beta), cot = 1 / std::tan(beta);
