@@ -1,8 +1,8 @@
 // The damping zone: v <- v (1 - dt beta s^2) with the quadratic ramp s,
 // on fluid particles only, either way along x.
-#include <gtest/gtest.h>
-
 #include "sph/damping_zone.h"
+
+#include <gtest/gtest.h>
 
 namespace floatsph {
 namespace {

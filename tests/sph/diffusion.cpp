@@ -188,6 +188,26 @@ TEST(Diffusion, MolteniEulerDecay) {
   EXPECT_NEAR(peak_excess, expected, 0.05 * kAmp);
 }
 
+// Fourtakas with coeff 1 (rho0 1000, gamma 7) and a pair whose geometric
+// factors are 1, so that rate = rho_a - rho_b - hydro (times V_b).
+FourtakasDiffusion unit_fourtakas(Real B) {
+  FourtakasDiffusion f;
+  f.coeff = 1.0;
+  f.rho0 = 1000.0;
+  f.inv_gamma = 1.0 / 7.0;
+  f.rho0_over_B = f.rho0 / B;
+  return f;
+}
+PairScalars<Real> unit_pair() {
+  PairScalars<Real> geo;
+  geo.r2 = 1.0;
+  geo.inv_r2_eta2 = 1.0;  // eta = 0
+  geo.F = 1.0;            // rate = (rho_a - rho_b - hydro) * r2 F / r2 * m_b / rho_b
+  geo.inv_rho_sum = 1.0 / 2000.0;
+  geo.vr = 0.0;
+  return geo;
+}
+
 // The hydrostatic term of Fourtakas et al. (2019), as in DualSPHysics:
 // D_a = 2 delta h c0 sum_b (rho_b - rho_a - rho^H_ba) r_ab.grad_a W_ab / (r^2 + eta^2) V_b,
 // rho^H_ba = rho0 ((1 + rho0 |g| z_ab / B)^(1/gamma) - 1), z_ab = z_a - z_b.
@@ -198,19 +218,10 @@ TEST(Diffusion, MolteniEulerDecay) {
 // p_a = 0, i.e. it is rho^H_ab with a and b swapped). Off by
 // rho0 (1/gamma)(1/gamma - 1) x^2, ~3e-3 kg/m3 for dz = 3 cm, c0 = 20.
 TEST(Diffusion, FourtakasHydrostaticTermMatchesPublishedForm) {
-  FourtakasDiffusion f;
-  f.coeff = 1.0;
-  f.rho0 = 1000.0;
-  f.inv_gamma = 1.0 / 7.0;
   const Real c0 = 20.0, g = 9.81;
-  const Real B = c0 * c0 * f.rho0 / 7.0;
-  f.rho0_over_B = f.rho0 / B;
-  PairScalars<Real> geo;
-  geo.r2 = 1.0;
-  geo.inv_r2_eta2 = 1.0;  // eta = 0
-  geo.F = 1.0;            // rate = (rho_a - rho_b - hydro) * r2 F / r2 * m_b / rho_b
-  geo.inv_rho_sum = 1.0 / 2000.0;
-  geo.vr = 0.0;
+  const Real B = c0 * c0 * 1000.0 / 7.0;
+  const FourtakasDiffusion f = unit_fourtakas(B);
+  const PairScalars<Real> geo = unit_pair();
   const Vec<2> gravity(0.0, -g);
   for (Real dz : {-0.03, -0.01, 0.005, 0.02, 0.03}) {
     const Vec<2> r(0.004, dz);
@@ -233,19 +244,10 @@ TEST(Diffusion, FourtakasHydrostaticTermMatchesPublishedForm) {
 // difference rho0 ((1 + u)^(1/gamma) - (1 + u - x)^(1/gamma)) to second order;
 // the form about p = 0 misses it by about (1 + u)^(1 - 1/gamma) - 1 of itself.
 TEST(Diffusion, FourtakasHydrostaticTermAboutTheParticlesPressure) {
-  FourtakasDiffusion f;
-  f.coeff = 1.0;
-  f.rho0 = 1000.0;
-  f.inv_gamma = 1.0 / 7.0;
   const Real c0 = 20.0, g = 9.81;
-  const Real B = c0 * c0 * f.rho0 / 7.0;
-  f.rho0_over_B = f.rho0 / B;
-  PairScalars<Real> geo;
-  geo.r2 = 1.0;
-  geo.inv_r2_eta2 = 1.0;
-  geo.F = 1.0;
-  geo.inv_rho_sum = 1.0 / 2000.0;
-  geo.vr = 0.0;
+  const Real B = c0 * c0 * 1000.0 / 7.0;
+  const FourtakasDiffusion f = unit_fourtakas(B);
+  const PairScalars<Real> geo = unit_pair();
   const Vec<2> gravity(0.0, -g);
   for (Real u : {0.01, 0.035, 0.1}) {
     for (Real dz : {-0.03, 0.02}) {

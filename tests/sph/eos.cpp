@@ -1,9 +1,9 @@
 // Tait equation of state.
-#include "sph/equation_of_state.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "sph/equation_of_state.h"
 
 namespace floatsph {
 namespace {
@@ -62,7 +62,8 @@ TEST(TaitEos, RoundTripNonIntegerGamma) {
   EXPECT_EQ(eos.pressure(eos.rho0), 0.0);
   for (Real rho : {1.0, 1.1, 1.2, 1.3, 1.4}) {
     EXPECT_NEAR(eos.density(eos.pressure(rho)), rho, 1e-12 * rho);
-    EXPECT_NEAR(eos.pressure(rho), eos.B() * (std::pow(rho / eos.rho0, 1.4) - 1.0), 1e-12 * eos.B());
+    EXPECT_NEAR(eos.pressure(rho), eos.B() * (std::pow(rho / eos.rho0, 1.4) - 1.0),
+                1e-12 * eos.B());
   }
 }
 

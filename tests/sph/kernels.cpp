@@ -68,10 +68,18 @@ struct Wendland : WendlandC2<Dim> {
   using WendlandC2<Dim>::WendlandC2;
 };
 
-TEST(Kernels, NormalisedCubicSpline2D) { expect_normalised<Cubic<2>>(40); }
-TEST(Kernels, NormalisedWendland2D) { expect_normalised<Wendland<2>>(40); }
-TEST(Kernels, NormalisedCubicSpline3D) { expect_normalised<Cubic<3>>(16); }
-TEST(Kernels, NormalisedWendland3D) { expect_normalised<Wendland<3>>(16); }
+TEST(Kernels, NormalisedCubicSpline2D) {
+  expect_normalised<Cubic<2>>(40);
+}
+TEST(Kernels, NormalisedWendland2D) {
+  expect_normalised<Wendland<2>>(40);
+}
+TEST(Kernels, NormalisedCubicSpline3D) {
+  expect_normalised<Cubic<3>>(16);
+}
+TEST(Kernels, NormalisedWendland3D) {
+  expect_normalised<Wendland<3>>(16);
+}
 
 // The normalisation constants themselves, as written in SCHEME.md.
 TEST(Kernels, NormalisationConstants) {
@@ -106,17 +114,25 @@ void expect_gradient_matches_derivative() {
   }
 }
 
-TEST(Kernels, GradientCubicSpline2D) { expect_gradient_matches_derivative<Cubic<2>>(); }
-TEST(Kernels, GradientCubicSpline3D) { expect_gradient_matches_derivative<Cubic<3>>(); }
-TEST(Kernels, GradientWendland2D) { expect_gradient_matches_derivative<Wendland<2>>(); }
-TEST(Kernels, GradientWendland3D) { expect_gradient_matches_derivative<Wendland<3>>(); }
+TEST(Kernels, GradientCubicSpline2D) {
+  expect_gradient_matches_derivative<Cubic<2>>();
+}
+TEST(Kernels, GradientCubicSpline3D) {
+  expect_gradient_matches_derivative<Cubic<3>>();
+}
+TEST(Kernels, GradientWendland2D) {
+  expect_gradient_matches_derivative<Wendland<2>>();
+}
+TEST(Kernels, GradientWendland3D) {
+  expect_gradient_matches_derivative<Wendland<3>>();
+}
 
 template <class Kernel>
 void expect_compact_support(Real h) {
   const Kernel k(h);
   EXPECT_EQ(k.support(), 2.0 * h);
-  for (Real r : {2.0 * h, std::nextafter(2.0 * h, 1e300), 2.0 * h * (1.0 + 1e-12), 2.5 * h,
-                 3.0 * h, 100.0 * h}) {
+  for (Real r : {2.0 * h, std::nextafter(2.0 * h, 1e300), 2.0 * h * (1.0 + 1e-12), 2.5 * h, 3.0 * h,
+                 100.0 * h}) {
     EXPECT_EQ(k.W(r), 0.0) << Kernel::name << " h " << h << " r/h " << r / h;
     EXPECT_EQ(k.grad_factor(r), 0.0) << Kernel::name << " h " << h << " r/h " << r / h;
   }
@@ -156,8 +172,12 @@ void expect_every_listed_kernel_sound() {
   }
 }
 
-TEST(Kernels, EveryListedKernelIsSound2D) { expect_every_listed_kernel_sound<2>(); }
-TEST(Kernels, EveryListedKernelIsSound3D) { expect_every_listed_kernel_sound<3>(); }
+TEST(Kernels, EveryListedKernelIsSound2D) {
+  expect_every_listed_kernel_sound<2>();
+}
+TEST(Kernels, EveryListedKernelIsSound3D) {
+  expect_every_listed_kernel_sound<3>();
+}
 
 // (Fixed) kernels.h computes q = r * inv_h with inv_h = 1/h rounded, so for
 // about one h in eight q(2h) rounds to 2 - 2^-52 < 2 and W(2h), grad_factor(2h)
@@ -190,8 +210,7 @@ TEST(Kernels, CubicSplineContinuousAtQ1) {
     EXPECT_NEAR(k2.W(h), 0.25 * k2.W(0.0), 1e-14 * k2.W(0.0));
     EXPECT_NEAR(k3.W(h), 0.25 * k3.W(0.0), 1e-14 * k3.W(0.0));
     // The first derivative is continuous too (the spline is C2).
-    EXPECT_NEAR(k2.grad_factor(below), k2.grad_factor(above),
-                1e-12 * std::abs(k2.grad_factor(h)));
+    EXPECT_NEAR(k2.grad_factor(below), k2.grad_factor(above), 1e-12 * std::abs(k2.grad_factor(h)));
   }
 }
 

@@ -29,8 +29,8 @@ TEST(Lattice, FluidBox2DCountAndNodes) {
   ParticleSet<2> ps;
   Lattice<2> lat;
   lat.dp = 0.02;
-  const std::size_t n = add_fluid_box<2>(ps, lat, Vec<2>(0.0, 0.0), Vec<2>(1.0, 2.0), 1000.0,
-                                         Vec<2>(0.5, -0.25));
+  const std::size_t n =
+      add_fluid_box<2>(ps, lat, Vec<2>(0.0, 0.0), Vec<2>(1.0, 2.0), 1000.0, Vec<2>(0.5, -0.25));
   EXPECT_EQ(n, 5000u);
   ASSERT_EQ(ps.size(), 5000u);
   std::set<std::array<long, 3>> seen;
@@ -170,8 +170,8 @@ TEST(Lattice, LayersForSupport) {
 // x < hi) also places a wall particle there: coincident fluid/wall pairs
 // (30 for the 0.405 m tank: the whole right wall column).
 TEST(Lattice, FluidFillingTankDoesNotOverlapWalls) {
-  for (const Vec<2>& hi : {Vec<2>(0.4, 0.3), Vec<2>(0.405, 0.3), Vec<2>(1.61, 0.3),
-                           Vec<2>(0.4037, 0.2551)}) {
+  for (const Vec<2>& hi :
+       {Vec<2>(0.4, 0.3), Vec<2>(0.405, 0.3), Vec<2>(1.61, 0.3), Vec<2>(0.4037, 0.2551)}) {
     for (Real dp : {0.01, 0.02}) {
       ParticleSet<2> ps;
       Lattice<2> lat;
@@ -186,8 +186,8 @@ TEST(Lattice, FluidFillingTankDoesNotOverlapWalls) {
           if (close++ < 3)
             ADD_FAILURE() << "dp " << dp << " tank " << hi.transpose() << ": particles " << i
                           << " (" << static_cast<int>(ps.kind[i]) << ") and " << j << " ("
-                          << static_cast<int>(ps.kind[j]) << ") at "
-                          << ps.position[i].transpose() << " / " << ps.position[j].transpose();
+                          << static_cast<int>(ps.kind[j]) << ") at " << ps.position[i].transpose()
+                          << " / " << ps.position[j].transpose();
         });
       EXPECT_EQ(close, 0) << "dp " << dp << " tank " << hi.transpose();
     }
@@ -275,17 +275,21 @@ void check_stepped_surface() {
     if (std::abs(ps.density[a] - expected) > 1e-9 * expected) {
       ++wrong;
       if (wrong_columns.insert(i * 1000 + j).second && wrong_columns.size() <= 3)
-        ADD_FAILURE() << Dim << "D column (" << i << ", " << j << ") at x = "
-                      << ps.position[a].transpose() << ": rho " << ps.density[a] << ", expected "
-                      << expected << " (depth " << depth << " m below its own top "
+        ADD_FAILURE() << Dim << "D column (" << i << ", " << j
+                      << ") at x = " << ps.position[a].transpose() << ": rho " << ps.density[a]
+                      << ", expected " << expected << " (depth " << depth << " m below its own top "
                       << top_of(i, j) << ")";
     }
   }
   EXPECT_EQ(wrong, 0) << "particles in " << wrong_columns.size() << " columns";
 }
 
-TEST(Lattice, HydrostaticDensitySteppedSurface2D) { check_stepped_surface<2>(); }
-TEST(Lattice, HydrostaticDensitySteppedSurface3D) { check_stepped_surface<3>(); }
+TEST(Lattice, HydrostaticDensitySteppedSurface2D) {
+  check_stepped_surface<2>();
+}
+TEST(Lattice, HydrostaticDensitySteppedSurface3D) {
+  check_stepped_surface<3>();
+}
 
 }  // namespace
 }  // namespace floatsph

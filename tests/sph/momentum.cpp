@@ -67,8 +67,8 @@ void run_closed_box(int per_side, int steps) {
   for (const Preset& preset : presets(Dim)) {
     SCOPED_TRACE(preset.name);
     const auto opt = options_for<Dim>(preset);
-    ParticleSet<Dim> ps = test::fluid_block<Dim>(
-        Vec<Dim>::Zero(), Vec<Dim>::Constant(per_side * opt.dp), opt.dp);
+    ParticleSet<Dim> ps =
+        test::fluid_block<Dim>(Vec<Dim>::Zero(), Vec<Dim>::Constant(per_side * opt.dp), opt.dp);
     // Densities spread both ways so that pressures and tensile terms act.
     test::perturb(ps, 0.1, 0.005, 42);
     const std::size_t n = ps.size();
@@ -96,10 +96,10 @@ void run_closed_box(int per_side, int steps) {
       moved = std::max(moved, (out.position[i] - x0[out.id[i]]).norm());
       dacc = std::max(dacc, solver.derivatives().acceleration[i].norm());
     }
-    std::printf("[ measured ] %dD %s: %d steps to t = %.4f s, max |dP| = %.3e of sum m|v| "
-                "(max |a| %.3g m/s2, max displacement %.3g dp)\n",
-                Dim, preset.name.c_str(), steps, solver.time(), max_dp / scale, dacc,
-                moved / opt.dp);
+    std::printf(
+        "[ measured ] %dD %s: %d steps to t = %.4f s, max |dP| = %.3e of sum m|v| "
+        "(max |a| %.3g m/s2, max displacement %.3g dp)\n",
+        Dim, preset.name.c_str(), steps, solver.time(), max_dp / scale, dacc, moved / opt.dp);
     EXPECT_EQ(mass, mass0);
     EXPECT_LT(max_dp, 1e-12 * scale);
     // The run did something: forces of order c0^2 drho/(rho h), visible motion.
@@ -108,8 +108,12 @@ void run_closed_box(int per_side, int steps) {
   }
 }
 
-TEST(Momentum, ClosedBox2D) { run_closed_box<2>(30, 200); }
-TEST(Momentum, ClosedBox3D) { run_closed_box<3>(10, 40); }
+TEST(Momentum, ClosedBox2D) {
+  run_closed_box<2>(30, 200);
+}
+TEST(Momentum, ClosedBox3D) {
+  run_closed_box<3>(10, 40);
+}
 
 // A few body-shell particles among the fluid: the fluid force on them
 // (Derivatives::boundary_force) is exactly minus what they exert on the fluid.
@@ -120,8 +124,8 @@ void check_body_reaction(BoundaryType boundary, Real boundary_viscosity_factor =
     auto opt = options_for<Dim>(preset, boundary);
     opt.boundary_viscosity_factor = boundary_viscosity_factor;
     const int per_side = Dim == 2 ? 20 : 9;
-    ParticleSet<Dim> ps = test::fluid_block<Dim>(
-        Vec<Dim>::Zero(), Vec<Dim>::Constant(per_side * opt.dp), opt.dp);
+    ParticleSet<Dim> ps =
+        test::fluid_block<Dim>(Vec<Dim>::Zero(), Vec<Dim>::Constant(per_side * opt.dp), opt.dp);
     test::perturb(ps, 0.1, 0.005, 7);
     int bodies = 0;
     for (std::size_t i = 0; i < ps.size(); i += 37) {
@@ -143,19 +147,28 @@ void check_body_reaction(BoundaryType boundary, Real boundary_viscosity_factor =
         body_scale += d.boundary_force[i].norm();
       }
     }
-    std::printf("[ measured ] %dD %s %s: |sum_f m a + sum_body F| = %.3e of sum |m a|; "
-                "sum |F_body| = %.3g N\n",
-                Dim, preset.name.c_str(), boundary == BoundaryType::Dbc ? "dbc" : "adami",
-                sum.norm() / scale, body_scale);
+    std::printf(
+        "[ measured ] %dD %s %s: |sum_f m a + sum_body F| = %.3e of sum |m a|; "
+        "sum |F_body| = %.3g N\n",
+        Dim, preset.name.c_str(), boundary == BoundaryType::Dbc ? "dbc" : "adami",
+        sum.norm() / scale, body_scale);
     EXPECT_GT(body_scale, 1e-3 * scale);  // the shell forces are not negligible
     EXPECT_LT(sum.norm(), 1e-12 * scale);
   }
 }
 
-TEST(Momentum, BodyReaction2DDbc) { check_body_reaction<2>(BoundaryType::Dbc); }
-TEST(Momentum, BodyReaction2DAdami) { check_body_reaction<2>(BoundaryType::Adami); }
-TEST(Momentum, BodyReaction3DDbc) { check_body_reaction<3>(BoundaryType::Dbc); }
-TEST(Momentum, BodyReaction3DAdami) { check_body_reaction<3>(BoundaryType::Adami); }
+TEST(Momentum, BodyReaction2DDbc) {
+  check_body_reaction<2>(BoundaryType::Dbc);
+}
+TEST(Momentum, BodyReaction2DAdami) {
+  check_body_reaction<2>(BoundaryType::Adami);
+}
+TEST(Momentum, BodyReaction3DDbc) {
+  check_body_reaction<3>(BoundaryType::Dbc);
+}
+TEST(Momentum, BodyReaction3DAdami) {
+  check_body_reaction<3>(BoundaryType::Adami);
+}
 // The fluid-solid viscous terms scaled (the modern preset's free-slip solids
 // use 0): still an exact action-reaction pair.
 TEST(Momentum, BodyReactionWithBoundaryViscosityFactor) {

@@ -41,7 +41,8 @@ void expect_matches_brute_force(const std::vector<Vec<Dim>>& x, Real radius) {
     });
     const std::size_t visited = found.size();
     std::sort(found.begin(), found.end());
-    EXPECT_EQ(std::unique(found.begin(), found.end()), found.end()) << "duplicate neighbour of " << i;
+    EXPECT_EQ(std::unique(found.begin(), found.end()), found.end())
+        << "duplicate neighbour of " << i;
     EXPECT_EQ(visited, found.size());
     const std::vector<int> expected = brute_force<Dim>(x[i], x, radius, i);
     ASSERT_EQ(found, expected) << "particle " << i << " at " << x[i].transpose();
@@ -73,8 +74,7 @@ void expect_near_point_matches(const std::vector<Vec<Dim>>& x, Real radius,
 }
 
 template <int Dim>
-std::vector<Vec<Dim>> uniform_points(int n, const Vec<Dim>& lo, const Vec<Dim>& hi,
-                                     unsigned seed) {
+std::vector<Vec<Dim>> uniform_points(int n, const Vec<Dim>& lo, const Vec<Dim>& hi, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<Real> u(0.0, 1.0);
   std::vector<Vec<Dim>> x(n);
@@ -234,10 +234,9 @@ TEST(NeighborGrid, NearPoint3D) {
   Vec<3> blo = x[0], bhi = x[0];
   for (const auto& p : x) blo = blo.cwiseMin(p), bhi = bhi.cwiseMax(p);
   expect_near_point_matches<3>(x, radius, probe_points<3>(blo, bhi, radius, 10), true);
-  expect_near_point_matches<3>(clustered_points<3>(1500, radius, 11), radius,
-                               probe_points<3>(Vec<3>::Constant(-3.0), Vec<3>::Constant(2.0),
-                                               radius, 12),
-                               false);
+  expect_near_point_matches<3>(
+      clustered_points<3>(1500, radius, 11), radius,
+      probe_points<3>(Vec<3>::Constant(-3.0), Vec<3>::Constant(2.0), radius, 12), false);
 }
 
 }  // namespace

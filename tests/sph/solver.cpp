@@ -1,11 +1,10 @@
 // FluidSolver and integrators on cases with exact answers; the Shepard filter.
-#include "sph/fluid_solver.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
+#include "sph/fluid_solver.h"
 #include "sph/kernels.h"
 #include "sph/shepard_filter.h"
 #include "tests/sph/sph_test_util.h"
@@ -39,8 +38,8 @@ void check_free_fall(IntegratorType integrator) {
   const Real t = solver.time();
   EXPECT_GT(t, 0.0);
   // No pairs: dt = cfl min(sqrt(h / |g|), h / c0).
-  EXPECT_NEAR(solver.last_dt(),
-              o.cfl * std::min(std::sqrt(o.h / o.gravity.norm()), o.h / o.c0), 1e-15);
+  EXPECT_NEAR(solver.last_dt(), o.cfl * std::min(std::sqrt(o.h / o.gravity.norm()), o.h / o.c0),
+              1e-15);
   const auto& out = solver.particles();
   bool permuted = false;
   for (int i = 0; i < n; ++i) {
@@ -57,11 +56,15 @@ void check_free_fall(IntegratorType integrator) {
   EXPECT_FALSE(solver.check_health().has_value());
 }
 
-TEST(Solver, FreeFallSymplectic2D) { check_free_fall<2>(IntegratorType::Symplectic); }
+TEST(Solver, FreeFallSymplectic2D) {
+  check_free_fall<2>(IntegratorType::Symplectic);
+}
 TEST(Solver, FreeFallPredictorCorrector2D) {
   check_free_fall<2>(IntegratorType::PredictorCorrector);
 }
-TEST(Solver, FreeFallSymplectic3D) { check_free_fall<3>(IntegratorType::Symplectic); }
+TEST(Solver, FreeFallSymplectic3D) {
+  check_free_fall<3>(IntegratorType::Symplectic);
+}
 TEST(Solver, FreeFallPredictorCorrector3D) {
   check_free_fall<3>(IntegratorType::PredictorCorrector);
 }
@@ -109,8 +112,10 @@ TEST(Solver, ShepardFilter) {
   apply_shepard_filter(ps, grid, k);
   for (std::size_t i = 0; i + 1 < ps.size(); ++i) {
     const Real dist = (ps.position[i] - ps.position.back()).norm();
-    if (dist < 2.0 * h) EXPECT_GT(ps.density[i], 1000.0 + 1e-6);
-    else EXPECT_NEAR(ps.density[i], 1000.0, 1e-10);
+    if (dist < 2.0 * h)
+      EXPECT_GT(ps.density[i], 1000.0 + 1e-6);
+    else
+      EXPECT_NEAR(ps.density[i], 1000.0, 1e-10);
     ps.density[i] = 1000.0;
   }
   EXPECT_EQ(ps.density.back(), 1234.0);

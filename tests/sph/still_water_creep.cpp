@@ -13,6 +13,7 @@
 #include "sph/fluid_solver.h"
 #include "sph/lattice.h"
 #include "sph/probes.h"
+#include "tests/sph/sph_test_util.h"
 
 namespace floatsph {
 namespace {
@@ -33,16 +34,7 @@ TEST(StillWaterCreep, FourtakasAtLowSoundSpeedHoldsThePressure) {
   o.c0 = 10.0 * std::sqrt(2.0 * g * H);
   o.gravity = Vec<2>(0.0, -g);
 
-  ParticleSet<2> ps;
-  Lattice<2> lat;
-  lat.dp = dp;
-  add_fluid_box<2>(ps, lat, Vec<2>(0.0, 0.0), Vec<2>(W, H), o.rho0, Vec<2>::Zero());
-  add_tank_walls<2>(ps, lat, Vec<2>(0.0, 0.0), Vec<2>(W, H + 0.1), layers_for_support(o.h, dp),
-                    true, o.rho0);
-  TaitEquationOfState eos;
-  eos.rho0 = o.rho0;
-  eos.c0 = o.c0;
-  set_hydrostatic_density(ps, eos, o.gravity, dp);
+  const ParticleSet<2> ps = test::still_water_tank(o, W, H);
 
   FluidSolver<2> solver(o, ps);
   solver.set_bounds(Vec<2>(-0.1, -0.1), Vec<2>(W + 0.1, H + 0.2));

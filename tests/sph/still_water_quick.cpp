@@ -9,6 +9,7 @@
 #include "sph/fluid_solver.h"
 #include "sph/lattice.h"
 #include "sph/probes.h"
+#include "tests/sph/sph_test_util.h"
 
 namespace floatsph {
 namespace {
@@ -33,16 +34,7 @@ StillWaterResult run_still_water(BoundaryType boundary, Real t_end) {
   o.c0 = 20.0;
   o.gravity = Vec<2>(0.0, -g);
 
-  ParticleSet<2> ps;
-  Lattice<2> lat;
-  lat.dp = dp;
-  add_fluid_box<2>(ps, lat, Vec<2>(0.0, 0.0), Vec<2>(W, H), o.rho0, Vec<2>::Zero());
-  add_tank_walls<2>(ps, lat, Vec<2>(0.0, 0.0), Vec<2>(W, H + 0.1), layers_for_support(o.h, dp),
-                    true, o.rho0);
-  TaitEquationOfState eos;
-  eos.rho0 = o.rho0;
-  eos.c0 = o.c0;
-  set_hydrostatic_density(ps, eos, o.gravity, dp);
+  const ParticleSet<2> ps = test::still_water_tank(o, W, H);
 
   FluidSolver<2> solver(o, ps);
   solver.set_bounds(Vec<2>(-0.1, -0.1), Vec<2>(W + 0.1, H + 0.2));
@@ -56,7 +48,8 @@ StillWaterResult run_still_water(BoundaryType boundary, Real t_end) {
     }
     const auto& p = solver.particles();
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.kind[i] == ParticleKind::Fluid) r.max_speed = std::max(r.max_speed, p.velocity[i].norm());
+      if (p.kind[i] == ParticleKind::Fluid)
+        r.max_speed = std::max(r.max_speed, p.velocity[i].norm());
   }
   solver.rebuild_grid();
   ProbeSpec<2> spec;
@@ -73,17 +66,22 @@ StillWaterResult run_still_water(BoundaryType boundary, Real t_end) {
 void check(BoundaryType boundary, const char* name) {
   const Real g = 9.81, H = 0.3;
   const StillWaterResult r = run_still_water(boundary, 0.3);
-  std::printf("[ measured ] still water (%s): %ld steps to t = %.3f s; max |v| = %.4g m/s = "
-              "%.4f sqrt(gH); bottom probe %.1f Pa vs rho g (H - dp) = %.1f Pa (%+.2f %%)\n",
-              name, r.steps, r.t, r.max_speed, r.max_speed / std::sqrt(g * H), r.probe, r.expected,
-              100.0 * (r.probe / r.expected - 1.0));
+  std::printf(
+      "[ measured ] still water (%s): %ld steps to t = %.3f s; max |v| = %.4g m/s = "
+      "%.4f sqrt(gH); bottom probe %.1f Pa vs rho g (H - dp) = %.1f Pa (%+.2f %%)\n",
+      name, r.steps, r.t, r.max_speed, r.max_speed / std::sqrt(g * H), r.probe, r.expected,
+      100.0 * (r.probe / r.expected - 1.0));
   EXPECT_NEAR(r.t, 0.3, 1e-9);
   EXPECT_LT(r.max_speed, 0.02 * std::sqrt(g * H));
   EXPECT_NEAR(r.probe, r.expected, 0.03 * r.expected);
 }
 
-TEST(StillWaterQuick, ModernDbc) { check(BoundaryType::Dbc, "dbc"); }
-TEST(StillWaterQuick, ModernAdami) { check(BoundaryType::Adami, "adami"); }
+TEST(StillWaterQuick, ModernDbc) {
+  check(BoundaryType::Dbc, "dbc");
+}
+TEST(StillWaterQuick, ModernAdami) {
+  check(BoundaryType::Adami, "adami");
+}
 
 }  // namespace
 }  // namespace floatsph

@@ -7,6 +7,8 @@
 // acceleration enters as g - a.
 //
 // Tank 0.4 x 0.3 m (2D), water 0.2 m deep, dp = 0.01 m, Wendland C2, h = 1.5 dp.
+#include "sph/wall_pressure.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +19,6 @@
 #include "sph/lattice.h"
 #include "sph/neighbor_grid.h"
 #include "sph/surface_samples.h"
-#include "sph/wall_pressure.h"
 
 namespace floatsph {
 namespace {
@@ -37,8 +38,8 @@ struct StillTank {
     Lattice<2> lat;
     lat.dp = kDp;
     add_fluid_box<2>(ps, lat, Vec<2>(0.0, 0.0), Vec<2>(0.4, kDepth), kRho0, Vec<2>::Zero());
-    add_tank_walls<2>(ps, lat, Vec<2>(0.0, 0.0), Vec<2>(0.4, 0.3),
-                      layers_for_support(opt.h, kDp), true, kRho0);
+    add_tank_walls<2>(ps, lat, Vec<2>(0.0, 0.0), Vec<2>(0.4, 0.3), layers_for_support(opt.h, kDp),
+                      true, kRho0);
     const TaitEquationOfState eos{opt.rho0, opt.c0, opt.gamma};
     set_hydrostatic_density<2>(ps, eos, opt.gravity, kDp);
   }
@@ -61,10 +62,11 @@ TEST(WallPressure, SurfaceSamplesReadTheHydrostaticPressure) {
   model->compute(tank.ps, grid, samples, d);
   ASSERT_EQ(d.surface_pressure.size(), samples.size());
   const Real p_floor = kRho0 * kG * kDepth, p_mid = kRho0 * kG * (kDepth - 0.1);
-  std::printf("[ measured ] floor %.1f Pa (rho0 g H = %.1f), side wall at mid-depth %.1f Pa, "
-              "inside %.1f Pa (rho0 g d = %.1f), floor accelerating at g %.1f Pa\n",
-              d.surface_pressure[0], p_floor, d.surface_pressure[1], d.surface_pressure[2], p_mid,
-              d.surface_pressure[3]);
+  std::printf(
+      "[ measured ] floor %.1f Pa (rho0 g H = %.1f), side wall at mid-depth %.1f Pa, "
+      "inside %.1f Pa (rho0 g d = %.1f), floor accelerating at g %.1f Pa\n",
+      d.surface_pressure[0], p_floor, d.surface_pressure[1], d.surface_pressure[2], p_mid,
+      d.surface_pressure[3]);
   EXPECT_NEAR(d.surface_pressure[0], p_floor, 0.02 * p_floor);
   EXPECT_NEAR(d.surface_pressure[1], p_mid, 0.02 * p_floor);
   EXPECT_NEAR(d.surface_pressure[2], p_mid, 0.01 * p_floor);
