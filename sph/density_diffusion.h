@@ -7,13 +7,14 @@
 
 namespace floatsph {
 
-// rate(g, rho_ab, vol_b, g_dot_r, local_a): the pair's share of drho_a/dt,
-// with rho_ab = rho_a - rho_b, vol_b = m_b / rho_b, g_dot_r = gravity . r_ab
-// and local_a = B / (B + p_a) (Fourtakas' hydrostatic term about p_a).
+// rate(g, rho_ab, vol_b, g_dot_r, local_a, level_a): the pair's share of
+// drho_a/dt, with rho_ab = rho_a - rho_b, vol_b = m_b / rho_b, g_dot_r =
+// gravity . r_ab, and for Fourtakas' hydrostatic term about p_a, local_a =
+// B / (B + p_a) and level_a = (1 + p_a/B)^(1/gamma) = rho_a / rho0 (Tait).
 struct NoDiffusion {
   static constexpr const char* name = "none";
   template <class T>
-  T rate(const PairScalars<T>&, T, T, T, T = T(1)) const {
+  T rate(const PairScalars<T>&, T, T, T, T = T(1), T = T(1)) const {
     return T(0);
   }
 };
@@ -24,7 +25,7 @@ struct MolteniDiffusion {
   static constexpr const char* name = "molteni";
   Real coeff = 0.0;  // 2 delta h c0
   template <class T>
-  T rate(const PairScalars<T>& g, T rho_ab, T vol_b, T, T = T(1)) const {
+  T rate(const PairScalars<T>& g, T rho_ab, T vol_b, T, T = T(1), T = T(1)) const {
     return T(coeff) * rho_ab * g.r2 * g.F * g.inv_r2_eta2 * vol_b;
   }
 };
@@ -32,8 +33,8 @@ struct MolteniDiffusion {
 // Fourtakas et al. (2019), Comput. Fluids 190:346: diffuse only the dynamic
 // density, rho minus its hydrostatic part. rho^H_a - rho^H_b follows from the
 // Tait law with p^H_a - p^H_b = rho0 g . r_ab. Published, it is expanded about
-// p_a = 0; here about the particle's own pressure p_a (local_a = B/(B + p_a),
-// its value at p_a = 0 being 1): rho^H(p) = rho0 (1 + p/B)^(1/gamma), so
+// p_a = 0; here about the particle's own pressure p_a (local_a = B/(B + p_a)
+// and level_a = rho_a/rho0, both 1 at p_a = 0): rho^H(p) = rho0 (1 + p/B)^(1/gamma), so
 // rho^H_a - rho^H_b = rho0 (1 + p_a/B)^(1/gamma) (1 - (1 - x')^(1/gamma)),
 // x' = x local_a, x = rho0 g.r_ab / B, to second order in x'. The published
 // form leaves (1 + p/B)^(1 - 1/gamma) - 1 of the hydrostatic gradient, 3 % at
@@ -46,11 +47,10 @@ struct FourtakasDiffusion {
   Real rho0_over_B = 0.0;
   Real inv_gamma = 1.0 / 7.0;
   template <class T>
-  T rate(const PairScalars<T>& g, T rho_ab, T vol_b, T g_dot_r, T local_a = T(1)) const {
+  T rate(const PairScalars<T>& g, T rho_ab, T vol_b, T g_dot_r, T local_a = T(1),
+         T level_a = T(1)) const {
     const T x = T(rho0_over_B) * g_dot_r * local_a;
-    // (1 + p_a/B)^(1/gamma) = local_a^(-1/gamma), to first order in p_a/B.
-    const T level = T(1) + T(inv_gamma) * (T(1) / local_a - T(1));
-    const T hydro = T(rho0 * inv_gamma) * level * x * (T(1) - T(0.5 * (inv_gamma - 1.0)) * x);
+    const T hydro = T(rho0 * inv_gamma) * level_a * x * (T(1) - T(0.5 * (inv_gamma - 1.0)) * x);
     return T(coeff) * (rho_ab - hydro) * g.r2 * g.F * g.inv_r2_eta2 * vol_b;
   }
 };

@@ -290,7 +290,9 @@ class FluidForces final : public ForceModel<Dim> {
     }
     const T pr2_a = p_over_rho2_[a], rho_a = rho_[a], rho_dev_a = rho_dev_[a];
     const T tensile_a = tensile_r_[a], mass_a = mass_[a], volume_a = volume_[a];
-    const T local_a = local_[a];
+    // Fourtakas' hydrostatic term about each particle's pressure: B/(B + p)
+    // and (1 + p/B)^(1/gamma) = rho/rho0 (the Tait law).
+    const T local_a = local_[a], inv_rho0 = T(1.0 / opt_.rho0), level_a = rho_a * inv_rho0;
     const T* local = local_.data();
     const T eta2 = T(eta2_), support2 = T(support2_), inv_w_dp = T(inv_w_dp_);
     const bool tensile = opt_.tensile_correction;
@@ -339,8 +341,9 @@ class FluidForces final : public ForceModel<Dim> {
       for (int d = 0; d < Dim; ++d) ab.acc[d] -= mass_a * t[d];
       const T vrF = vr * g.F;
       const T rho_ab = rho_dev_a - rho_dev[b];
-      drho += mb * vrF + diff.rate(g, rho_ab, volume[b], g_dot_r, local_a);
-      ab.drho += mass_a * vrF + diff.rate(g, -rho_ab, volume_a, -g_dot_r, local[b]);
+      drho += mb * vrF + diff.rate(g, rho_ab, volume[b], g_dot_r, local_a, level_a);
+      ab.drho +=
+          mass_a * vrF + diff.rate(g, -rho_ab, volume_a, -g_dot_r, local[b], rho[b] * inv_rho0);
       const T mu_ab = std::abs(vr) * g.inv_r2_eta2;
       mu = std::max(mu, mu_ab);
       ab.mu = std::max(ab.mu, mu_ab);

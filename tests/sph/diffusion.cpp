@@ -254,11 +254,12 @@ TEST(Diffusion, FourtakasHydrostaticTermAboutTheParticlesPressure) {
       const Vec<2> r(0.004, dz);
       const Real x = f.rho0_over_B * gravity.dot(r);
       const Real local = 1.0 / (1.0 + u);
-      const Real hydro = -f.rate(geo, 0.0, 1.0, gravity.dot(r), local);
+      const Real hydro =
+          -f.rate(geo, 0.0, 1.0, gravity.dot(r), local, std::pow(1.0 + u, 1.0 / 7.0));
       const Real published = -f.rate(geo, 0.0, 1.0, gravity.dot(r));
       const Real exact = f.rho0 * (std::pow(1.0 + u, 1.0 / 7.0) - std::pow(1.0 + u - x, 1.0 / 7.0));
-      // Second order in x, first in u for the level: 0.1 u^2 of the term.
-      const Real tol = 2.0 * f.rho0 * std::abs(x * x * x) + 0.1 * u * u * std::abs(exact);
+      // Second order in x.
+      const Real tol = 2.0 * f.rho0 * std::abs(x * x * x);
       EXPECT_NEAR(hydro, exact, tol) << "u " << u << " dz " << dz;
       EXPECT_GT(std::abs(published - exact), 10.0 * tol) << "u " << u << " dz " << dz;
       EXPECT_NEAR(published / exact, std::pow(1.0 + u, 1.0 - 1.0 / 7.0), 0.01 * u);

@@ -126,9 +126,9 @@ Derivatives<Dim> brute_force(const SchemeOptions<Dim>& o, const ParticleSet<Dim>
         Real rho_ab = rho_a - rho_b;
         if (o.diffusion == DiffusionType::Fourtakas) {
           // Fourtakas et al. (2019): minus the hydrostatic difference, to second order.
-          // About p_a: x' = x B / (B + p_a), level (1 + p_a/B)^(1/gamma) to first order.
+          // About p_a: x' = x B / (B + p_a), level (1 + p_a/B)^(1/gamma).
           const Real x = o.rho0 / B * o.gravity.dot(r) * B / (B + p[a]);
-          const Real level = 1.0 + p[a] / B / o.gamma;
+          const Real level = std::pow(1.0 + p[a] / B, 1.0 / o.gamma);
           rho_ab -= o.rho0 / o.gamma * level * x * (1.0 - 0.5 * (1.0 / o.gamma - 1.0) * x);
         }
         if (o.diffusion != DiffusionType::None)
