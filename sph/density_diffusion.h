@@ -13,6 +13,7 @@ namespace floatsph {
 // B / (B + p_a) and level_a = (1 + p_a/B)^(1/gamma) = rho_a / rho0 (Tait).
 struct NoDiffusion {
   static constexpr const char* name = "none";
+  static constexpr bool reads_pressure = false;  // takes no local_a, level_a
   template <class T>
   T rate(const PairScalars<T>&, T, T, T, T = T(1), T = T(1)) const {
     return T(0);
@@ -23,6 +24,7 @@ struct NoDiffusion {
 // chosen so that a denser neighbour raises rho_a (r_ab . grad_a W_ab < 0).
 struct MolteniDiffusion {
   static constexpr const char* name = "molteni";
+  static constexpr bool reads_pressure = false;
   Real coeff = 0.0;  // 2 delta h c0
   template <class T>
   T rate(const PairScalars<T>& g, T rho_ab, T vol_b, T, T = T(1), T = T(1)) const {
@@ -42,7 +44,8 @@ struct MolteniDiffusion {
 // dynamic: still water's pressure then creeps (docs/stability/FINDINGS.md).
 struct FourtakasDiffusion {
   static constexpr const char* name = "fourtakas";
-  Real coeff = 0.0;  // 2 delta h c0
+  static constexpr bool reads_pressure = true;  // local_a and level_a
+  Real coeff = 0.0;                             // 2 delta h c0
   Real rho0 = 1000.0;
   Real rho0_over_B = 0.0;
   Real inv_gamma = 1.0 / 7.0;

@@ -197,7 +197,8 @@ class FluidForces final : public ForceModel<Dim> {
     x_ = reinterpret_cast<const Real*>(ps.position.data());
     for (int d = 0; d < Dim; ++d) vel_[d].resize(n);
     rho_.resize(n), rho_dev_.resize(n), p_over_rho2_.resize(n), mass_.resize(n), volume_.resize(n);
-    tensile_r_.resize(n), local_.resize(n);
+    tensile_r_.resize(n);
+    if constexpr (Diffusion::reads_pressure) local_.resize(n);
     const Real B = eos_.B();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
@@ -213,8 +214,9 @@ class FluidForces final : public ForceModel<Dim> {
       // Monaghan (2000) artificial pressure: R_a = eps |p_a| / rho_a^2 where p_a < 0.
       tensile_r_[i] = T(pr2 < 0.0 ? -opt_.tensile_epsilon * pr2 : 0.0);
       // B / (B + p), for the hydrostatic term about the particle's pressure
-      // (kept finite where p approaches -B).
-      local_[i] = T(B / std::max(B + ps.pressure[i], 0.1 * B));
+      // (kept finite where p approaches -B); only for a diffusion that reads it.
+      if constexpr (Diffusion::reads_pressure)
+        local_[i] = T(B / std::max(B + ps.pressure[i], 0.1 * B));
     }
   }
 
@@ -292,8 +294,10 @@ class FluidForces final : public ForceModel<Dim> {
     const T tensile_a = tensile_r_[a], mass_a = mass_[a], volume_a = volume_[a];
     // Fourtakas' hydrostatic term about each particle's pressure: B/(B + p)
     // and (1 + p/B)^(1/gamma) = rho/rho0 (the Tait law).
-    const T local_a = local_[a], inv_rho0 = T(1.0 / opt_.rho0), level_a = rho_a * inv_rho0;
+    constexpr bool reads_pressure = Diffusion::reads_pressure;
     const T* local = local_.data();
+    const T local_a = reads_pressure ? local[a] : T(1), inv_rho0 = T(1.0 / opt_.rho0);
+    const T level_a = rho_a * inv_rho0;
     const T eta2 = T(eta2_), support2 = T(support2_), inv_w_dp = T(inv_w_dp_);
     const bool tensile = opt_.tensile_correction;
     const bool xsph = opt_.xsph;
@@ -342,8 +346,8 @@ class FluidForces final : public ForceModel<Dim> {
       const T vrF = vr * g.F;
       const T rho_ab = rho_dev_a - rho_dev[b];
       drho += mb * vrF + diff.rate(g, rho_ab, volume[b], g_dot_r, local_a, level_a);
-      ab.drho +=
-          mass_a * vrF + diff.rate(g, -rho_ab, volume_a, -g_dot_r, local[b], rho[b] * inv_rho0);
+      ab.drho += mass_a * vrF + diff.rate(g, -rho_ab, volume_a, -g_dot_r,
+                                          reads_pressure ? local[b] : T(1), rho[b] * inv_rho0);
       const T mu_ab = std::abs(vr) * g.inv_r2_eta2;
       mu = std::max(mu, mu_ab);
       ab.mu = std::max(ab.mu, mu_ab);
