@@ -239,7 +239,7 @@ std::vector<SceneOption> build_table() {
   t.push_back(group("coupling.added_mass", ShortForm::FirstKey,
                     "added-mass stabilisation of the body update"));
   t.push_back(value("coupling.added_mass.model", FLOATSPH_MEMBER(coupling.added_mass), kAny,
-                    "auto (displaced for bodies lighter than half the fluid), displaced or none"));
+                    "auto (displaced for bodies lighter than half the fluid, and for bodies lighter than the fluid at intervals over 10 steps), displaced or none"));
   t.push_back(value("coupling.added_mass.coefficient",
                     FLOATSPH_MEMBER(coupling.added_mass_coefficient), kPositive,
                     "multiplies the displaced estimate"));

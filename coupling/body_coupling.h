@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bodies/shape.h"
 #include "sph/derivatives.h"
 #include "sph/fluid_solver.h"
 #include "sph/io/binary_stream.h"
@@ -21,6 +22,20 @@ struct MooringReport {
   std::string name;
   Real substep = 0;
   long long steps = 0;
+};
+
+// A body's true outline at one time: a world point w lies at shape
+// coordinates com + R^T (w - center); no point of the shape is farther than
+// `reach` from the centre.
+struct BodyOutline {
+  const Shape* shape = nullptr;
+  Vec3 com = Vec3::Zero();
+  Vec3 center = Vec3::Zero();
+  Mat3 rotation = Mat3::Identity();
+  Real reach = 0;
+  Real signed_distance(const Vec3& w) const {
+    return shape->signed_distance(com + rotation.transpose() * (w - center));
+  }
 };
 
 template <int Dim>
@@ -40,6 +55,8 @@ class BodyCoupling {
   // Appends one row per body (and per mooring line) at time t.
   virtual void record(Real t, CsvSeries& bodies, CsvSeries& moorings) const = 0;
   virtual int body_count() const = 0;
+  // Every body's outline as placed at time t.
+  virtual std::vector<BodyOutline> outlines(Real t) const = 0;
   virtual int mooring_count() const = 0;
   virtual std::vector<MooringReport> mooring_reports() const = 0;
   // Seconds spent in the body engine and shell placement.

@@ -11,6 +11,12 @@
 #include "coupling/shell_particles.h"
 
 namespace floatsph {
+
+namespace {
+// Intervals (fluid steps) above which `auto` also stabilises bodies lighter
+// than the fluid.
+constexpr int kAutoLongInterval = 10;
+}  // namespace
 namespace {
 
 CouplingSettings coupling_settings_from(const SceneConfig& s) {
@@ -58,10 +64,17 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
   if (s.coupling.added_mass != AddedMassModel::None) {
     for (const BodyDescription& d : descs) {
       DisplacedFluid f = displaced_fluid(d, s.fluid.density);
-      // auto: only bodies lighter than half the fluid, where the plain update
-      // is measured to need it (README, coupling.added_mass); elsewhere the
-      // stabilisation would only add its lag.
-      if (s.coupling.added_mass == AddedMassModel::Auto && !(f.mass > 2 * d.mass)) f = {};
+      // auto: where the plain update is measured to need it (README,
+      // coupling.added_mass); elsewhere the stabilisation would only add its
+      // lag. Bodies lighter than half the fluid at any interval, and bodies
+      // lighter than the fluid at intervals over 10 steps: a compressible
+      // fluid's reaction to the body's acceleration builds up over an
+      // acoustic time, so the share of the added mass m_a an interval sees
+      // grows with its length (a 500 kg/m3 circle, m_a = 2 m, holds at 10
+      // steps and blows up at 20, docs/stability).
+      const bool needs = f.mass > 2 * d.mass ||
+                         (f.mass > d.mass && s.coupling.interval_steps > kAutoLongInterval);
+      if (s.coupling.added_mass == AddedMassModel::Auto && !needs) f = {};
       cs.displaced.push_back(f);
     }
   }

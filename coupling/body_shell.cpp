@@ -155,6 +155,8 @@ void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c,
 BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,
                       const Eigen::Quaterniond& R, const ShellPlacement& p) {
   BodyShell s;
+  s.shape = shape;
+  s.shape_com = com;
   switch (p.layout) {
     case ShellLayout::Surface:
       surface_shell(shape, com, p, s);

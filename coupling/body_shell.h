@@ -24,6 +24,10 @@ struct BodyShell {
   std::vector<Vec3> surface_point;   // body coordinates relative to the centre of mass
   std::vector<Vec3> surface_normal;  // outward unit normal, body axes
   std::vector<Real> surface_area;    // length per metre (2D) or area (3D)
+  // The outline the shell was built from: shape coordinates s map to body
+  // coordinates s - shape_com (the run diagnostics side fluid with it).
+  Shape shape;
+  Vec3 shape_com = Vec3::Zero();
 };
 
 struct ShellPlacement {

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -67,6 +68,28 @@ RigidPose RigidBodyCoupling<Dim>::pose_at(int b, Real t) const {
   p.acceleration = s.linear_acceleration;
   p.angular_acceleration = s.angular_acceleration;
   return p;
+}
+
+template <int Dim>
+std::vector<BodyOutline> RigidBodyCoupling<Dim>::outlines(Real t) const {
+  std::vector<BodyOutline> out;
+  for (int b = 0; b < body_count(); ++b) {
+    const RigidPose p = pose_at(b, t);
+    const BodyShell& sh = shells_[b];
+    BodyOutline o;
+    o.shape = &sh.shape;
+    o.com = sh.shape_com;
+    o.center = p.center;
+    o.rotation = p.rotation;
+    const BoundingBox box = sh.shape.bounding_box();
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner((k & 1) ? box.max[0] : box.min[0], (k & 2) ? box.max[1] : box.min[1],
+                        (k & 4) ? box.max[2] : box.min[2]);
+      o.reach = std::max(o.reach, (corner - sh.shape_com).norm());
+    }
+    out.push_back(o);
+  }
+  return out;
 }
 
 template <int Dim>

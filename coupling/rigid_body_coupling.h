@@ -89,6 +89,7 @@ class RigidBodyCoupling final : public BodyCoupling<Dim> {
                         const Derivatives<Dim>& d) override;
   void record(Real t, CsvSeries& bodies, CsvSeries& moorings) const override;
   int body_count() const override { return static_cast<int>(names_.size()); }
+  std::vector<BodyOutline> outlines(Real t) const override;
   int mooring_count() const override { return static_cast<int>(mooring_names_.size()); }
   std::vector<MooringReport> mooring_reports() const override;
   double body_seconds() const override { return seconds_; }

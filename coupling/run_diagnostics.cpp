@@ -94,19 +94,18 @@ void RunDiagnostics<Dim>::plane_distances(const Vec<Dim>& p, int skip_body,
 
 template <int Dim>
 int RunDiagnostics<Dim>::fluid_inside_bodies(const ParticleSet<Dim>& ps,
-                                             const NeighborGrid<Dim>& grid,
-                                             const std::vector<char>& outer, Real dp) {
+                                             const std::vector<BodyOutline>& outlines, Real dp,
+                                             Deepest* deepest) {
   int inside = 0;
-  std::vector<Real> d;
-  std::vector<char> under;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != ParticleKind::Fluid || !ps.position[i].allFinite()) continue;
-    plane_distances(ps.position[i], -1, ps, grid, outer, dp, d, under);
-    for (std::size_t b = 0; b < d.size(); ++b)
-      if (d[b] < 0.0 && d[b] > -kInf && under[b]) {
-        ++inside;
-        break;
-      }
+    const Vec3 w = to_world3<Dim>(ps.position[i]);
+    Real depth = -std::numeric_limits<Real>::infinity();
+    for (const BodyOutline& o : outlines)
+      if ((w - o.center).squaredNorm() <= o.reach * o.reach)
+        depth = std::max(depth, -o.signed_distance(w));
+    if (depth > 0.5 * dp) ++inside;
+    if (deepest && depth > deepest->depth) *deepest = Deepest{depth, static_cast<int>(i)};
   }
   return inside;
 }
@@ -144,10 +143,14 @@ Real RunDiagnostics<Dim>::body_wall_gap(const ParticleSet<Dim>& ps) const {
 
 template <int Dim>
 void RunDiagnostics<Dim>::observe_bodies(Real t, const ParticleSet<Dim>& ps,
-                                         const NeighborGrid<Dim>& grid) {
+                                         const NeighborGrid<Dim>& grid,
+                                         const std::vector<BodyOutline>& outlines) {
   if (ps.count(ParticleKind::Body) == 0) return;
   if (outer_.empty()) outer_ = outer_layer(ps, grid, dp_);
-  inside_end_ = fluid_inside_bodies(ps, grid, outer_, dp_);
+  Deepest deep;
+  inside_end_ = fluid_inside_bodies(ps, outlines, dp_, &deep);
+  if (deep.index >= 0 && (!deepest_.seen || deep.depth / dp_ > deepest_.value))
+    deepest_ = Extreme{deep.depth / dp_, t, ps.position[deep.index], ps.id[deep.index], true};
   if (!inside_max_.seen || inside_end_ > inside_max_.value)
     inside_max_ = Extreme{static_cast<Real>(inside_end_), t, Vec<Dim>::Zero(), -1, true};
   const Real wall = body_wall_gap(ps);
@@ -176,6 +179,11 @@ nlohmann::ordered_json RunDiagnostics<Dim>::to_json() const {
   };
   j["fluid_inside_bodies"] = {
       {"end", inside_end_}, {"max", static_cast<int>(inside_max_.value)}, {"t_max", inside_max_.t}};
+  if (deepest_.seen)
+    j["fluid_inside_bodies"]["deepest"] = {{"depth_dp", deepest_.value},
+                                           {"t", deepest_.t},
+                                           {"at", point_json<Dim>(deepest_.where)},
+                                           {"particle", deepest_.id}};
   j["min_body_wall_gap"] = gap(wall_gap_);
   j["min_body_body_gap"] = gap(body_gap_);
   return j;

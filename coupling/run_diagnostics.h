@@ -5,9 +5,11 @@
 // or another body. The stress suite (tools/stress.py) reads it.
 #pragma once
 
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "coupling/body_coupling.h"
 #include "sph/neighbor_grid.h"
 #include "sph/particle_set.h"
 
@@ -26,7 +28,9 @@ class RunDiagnostics {
   void observe(Real t, const ParticleSet<Dim>& ps);
   // At probe times, with `grid` built on ps's current positions (radius
   // 2 h): fluid inside bodies and the gaps of the bodies.
-  void observe_bodies(Real t, const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid);
+  // `outlines`: the bodies' true shapes as placed at t.
+  void observe_bodies(Real t, const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
+                      const std::vector<BodyOutline>& outlines);
 
   // Flags, by particle id, of the shell particles on a body's outer layer:
   // no shell particle of the same body within the grid radius lies in front
@@ -45,9 +49,20 @@ class RunDiagnostics {
   static void plane_distances(const Vec<Dim>& p, int skip_body, const ParticleSet<Dim>& ps,
                               const NeighborGrid<Dim>& grid, const std::vector<char>& outer,
                               Real dp, std::vector<Real>& d, std::vector<char>& under);
-  // Fluid particles inside a body: a negative plane distance to it.
-  static int fluid_inside_bodies(const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
-                                 const std::vector<char>& outer, Real dp);
+  // Fluid particles inside a body: more than dp/2 inside its true outline
+  // (a fluid particle at rest against a shell lies about dp/2 outside it).
+  // Counted against the shapes, not the shell: the outer shell layer's
+  // planes side fluid beyond an acute corner or above a plate one dp thick
+  // (one merged layer, one normal) with the wrong face.
+  // `deepest` (when given): the depth inside the outline of the deepest
+  // fluid particle near a body (negative: outside), its index in ps.
+  struct Deepest {
+    Real depth = -std::numeric_limits<Real>::infinity();
+    int index = -1;
+  };
+  static int fluid_inside_bodies(const ParticleSet<Dim>& ps,
+                                 const std::vector<BodyOutline>& outlines, Real dp,
+                                 Deepest* deepest = nullptr);
   // The smallest plane distance of an outer shell particle of one body to
   // another body (negative: the shells overlap); +inf when no two bodies
   // come within the grid radius.
@@ -76,6 +91,7 @@ class RunDiagnostics {
   std::vector<char> outer_;  // outer_layer(), found at the first observe_bodies()
   int inside_end_ = 0;
   Extreme inside_max_, wall_gap_, body_gap_;
+  Extreme deepest_;  // the deepest fluid particle inside a body (value in dp)
 };
 
 }  // namespace floatsph

@@ -109,7 +109,8 @@ template <int Dim>
 void Simulation<Dim>::record(Real t) {
   solver_->rebuild_grid();
   diagnostics_->observe(t, solver_->particles());
-  diagnostics_->observe_bodies(t, solver_->particles(), solver_->grid());
+  if (bodies_)
+    diagnostics_->observe_bodies(t, solver_->particles(), solver_->grid(), bodies_->outlines(t));
   std::vector<double> row{t};
   for (const auto& p : probes_) row.push_back(p->measure(solver_->particles(), solver_->grid()));
   if (flume_)

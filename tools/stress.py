@@ -195,8 +195,8 @@ ITEMS = {
 
 RESOLUTIONS = """\
 Resolutions (coarse, chosen so the whole matrix fits in 60 minutes on 2
-cores at one thread per run): item 1 2D dp = 0.02 m (water 0.2 m deep,
-10 particles), 3D dp = 0.04 m (0.24 m, 6 particles), box 0.12 x 0.08 m at
+cores at one thread per run): item 1 2D dp = 0.01 m (water 0.2 m deep,
+20 particles), 3D dp = 0.04 m (0.24 m, 6 particles), box 0.12 x 0.08 m at
 dp = 0.02; item 2 dp = 0.02 m, cylinder D = 0.12 m (6 particles across) in
 a 0.6 m x 0.45 m tank, 0.4 s; item 3 dp = 0.02 m, cylinder D = 0.12 m,
 wedge breadth 0.24 m, water 0.3 m; item 4 the study's exit geometry (D = 0.5 m,
@@ -215,8 +215,8 @@ time); *Δm/m*: `diagnostics.fluid_mass.relative_change`; *energy drift*:
 (E_end − E_start)/E_start of fluid (diagnostics.fluid_energy) plus bodies
 (bodies.csv), potential energy from the tank floor, for closed systems
 only (no prescribed body, nothing removed); *fluid in body*: fluid
-particles behind a body's outer shell layer (at least dp/2 inside its
-surface), at the end / the most at any probe time; *min gap*: the smallest
+particles more than dp/2 inside a body's true outline (its shape at its
+pose), at the end / the most at any probe time; *min gap*: the smallest
 gap between surfaces (a body and the tank faces: the outer shell layer's
 distance − d; two bodies: − 2d; d = dp/2 for surface shells, 0 for lattice
 shells, whose outer nodes lie 0–1 dp inside), in dp, negative through a

@@ -222,12 +222,16 @@ def check_floor(row, res):
 
 
 def check_no_leak(row, res):
-    """No fluid particle inside a body (behind its outer shell layer, so at
-    least dp/2 inside the surface) at any probe time."""
+    """No fluid particle more than dp/2 inside a body's true outline at any
+    probe time."""
     d = res["summary"].get("diagnostics", {}).get("fluid_inside_bodies")
     if d is None:
         return False, "no count of fluid inside bodies"
-    return d["max"] == 0, "fluid inside bodies: max %d (end %d)" % (d["max"], d["end"])
+    text = "fluid inside bodies: max %d (end %d)" % (d["max"], d["end"])
+    deep = d.get("deepest")
+    if deep:
+        text += ", the deepest %.2f dp inside at t = %.3g s" % (deep["depth_dp"], deep["t"])
+    return d["max"] == 0, text
 
 
 def check_overlap(row, res):

@@ -66,8 +66,11 @@ PRESETS = ("modern", "paper")
 
 def item1(preset):
     rows = []
-    # 2D still water, 60 s.
-    dp, W, H = 0.02, 0.4, 0.2
+    # 2D still water, 60 s, 20 particles deep: the settled pressure is
+    # about 0.1 dp of head above hydrostatic (the cut kernel at the free
+    # surface), +1.37 % at the probe 10 particles deep (dp 0.02), +0.65 %
+    # at the same height 20 deep (docs/stability/FINDINGS.md, section 6).
+    dp, W, H = 0.01, 0.4, 0.2
     h = 1.5 * dp if preset == "modern" else 1.30 * dp
     s = base("still_water_2d_60s_" + preset, 2, 60.0, dp, [W, 0.3], layer(W, H), preset,
              probe=0.1)

@@ -9,6 +9,7 @@
 // 50 kg/m^3, 3.272 m/s^2 at 500 kg/m^3. The start-up is the quadratic fit of
 // z(t) over 0-0.05 s (the drag is still small there: the body reaches
 // 0.4 m/s at 50 kg/m^3).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -100,6 +101,38 @@ TEST(AddedMass, LeavesAStableBodyAlone) {
   EXPECT_NEAR(with.acceleration / bare.acceleration, 1.0, 0.005);  // measured 0.03 %
   EXPECT_NEAR(slow.acceleration / bare.acceleration, 1.0, 0.01);   // measured 0.34 %
   EXPECT_NEAR(with.acceleration / 3.272, 1.0, 0.03);               // measured -1.1 %
+}
+
+// The stress suite's light-body row (tools/stress.py, item 2) at 500 kg/m^3:
+// D = 0.12 m at dp = 0.02 m two diameters under the surface, pressure
+// integration, interval 20. Unstabilised it blew up at t = 0.09 s (a fluid
+// particle beside the body at 21 m/s); `auto` now stabilises a body lighter
+// than the fluid at intervals over 10 steps.
+const char* kStressRow = R"(name: light_pi_rb050_i20
+dimension: 2
+time: {end: 0.2, output_interval: 0.2, probe_interval: 0.002}
+fluid: {dp: 0.02, blocks: [{box: {min: [0.0, 0.0], max: [0.6, 0.45]}}]}
+domain: {tank: {min: [0.0, 0.0], max: [0.6, 0.8], open_top: true}}
+scheme: modern
+coupling: {interval_steps: 20, force: pressure_integration}
+bodies:
+  - {name: cylinder, shape: {type: circle, radius: 0.06}, position: [0.3, 0.21], density: 500,
+     motion: free}
+output: {particles: false}
+)";
+
+TEST(AddedMass, AutoStabilisesABodyLighterThanTheFluidAtLongIntervals) {
+  test::TempDir tmp;
+  const RunResult r = test::run_simulation(kStressRow, tmp.path() / "out", {});
+  ASSERT_EQ(r.exit_code, 0);
+  const test::Table b = test::read_table(tmp.path() / "out" / "bodies.csv");
+  double vmax = 0;
+  for (std::size_t i = 0; i < b.column("t").size(); ++i)
+    vmax = std::max(vmax, std::hypot(b.column("vx")[i], b.column("vz")[i]));
+  // Potential flow from rest: 3.3 m/s^2, 0.65 m/s at 0.2 s (less with drag).
+  std::printf("[ measured ] 500 kg/m^3 circle, interval 20, auto: largest speed %.3f m/s\n", vmax);
+  EXPECT_LT(vmax, 0.8);
+  EXPECT_GT(vmax, 0.3);
 }
 
 }  // namespace

@@ -31,25 +31,66 @@ NeighborGrid<2> grid_on(const ParticleSet<2>& ps) {
   return g;
 }
 
+// An outline placed with its shape origin (its centre) at c, turned by
+// `angle` about y (the 2D plane's normal).
+BodyOutline outline_of(const Shape& shape, const Vec<2>& c, Real angle = 0) {
+  BodyOutline o;
+  o.shape = &shape;
+  o.center = to_world3<2>(c);
+  o.rotation = Eigen::AngleAxisd(angle, Vec3::UnitY()).toRotationMatrix();
+  o.reach = 1.0;
+  return o;
+}
+
 RunDiagnostics<2> diagnostics() {
   return RunDiagnostics<2>(1000, dp, Vec<2>(0, -9.81), Vec<2>(0, 0), Vec<2>(1, 1), true);
 }
 
-TEST(RunDiagnostics, FluidBehindTheShellCountsAsInside) {
+TEST(RunDiagnostics, FluidMoreThanHalfADpInsideTheOutlineCountsAsInside) {
   ParticleSet<2> ps;
-  add_ring(ps, Vec<2>(0.5, 0.5), 0.1, 0);
-  // Inside, just behind the shell (0.6 dp) and deeper (1.5 dp): both within
-  // 2 h of a shell particle.
-  ps.add(Vec<2>(0.5 + 0.1 - 0.006, 0.5), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
-  ps.add(Vec<2>(0.5, 0.5 - 0.1 + 0.015), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
-  // Outside at 0.5 dp and 1 dp, and one far away.
-  ps.add(Vec<2>(0.5 - 0.1 - 0.005, 0.5), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
-  ps.add(Vec<2>(0.5 + 0.0707 + 0.007, 0.5 + 0.0707 + 0.007), Vec<2>::Zero(), 1000, 0.1,
-         ParticleKind::Fluid);
-  ps.add(Vec<2>(0.1, 0.1), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
-  const auto g = grid_on(ps);
-  const auto outer = RunDiagnostics<2>::outer_layer(ps, g, dp);
-  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, g, outer, dp), 2);
+  const Shape circle = Shape::circle_2d(0.1);
+  // Inside by 0.6 dp and by 1.5 dp; inside by 0.4 dp (pressed against the
+  // shell: not counted); outside by 0.5 dp and 1 dp, and far away.
+  for (const Vec<2>& x :
+       {Vec<2>(0.5 + 0.1 - 0.006, 0.5), Vec<2>(0.5, 0.5 - 0.1 + 0.015),
+        Vec<2>(0.5 - 0.1 + 0.004, 0.5), Vec<2>(0.5 - 0.1 - 0.005, 0.5),
+        Vec<2>(0.5 + 0.0707 + 0.007, 0.5 + 0.0707 + 0.007), Vec<2>(0.1, 0.1)})
+    ps.add(x, Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  // A shell particle deep inside is not fluid.
+  ps.add(Vec<2>(0.5, 0.5), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Body, 0, Vec<2>(0, 1));
+  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, {outline_of(circle, Vec<2>(0.5, 0.5))}, dp),
+            2);
+  // Two bodies: a particle inside both counts once; one beyond every
+  // body's reach is not tested.
+  const Shape small = Shape::circle_2d(0.05);
+  BodyOutline far = outline_of(small, Vec<2>(0.13, 0.1));  // (0.1, 0.1) 2 dp inside
+  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(
+                ps, {outline_of(circle, Vec<2>(0.5, 0.5)), outline_of(small, Vec<2>(0.5, 0.5)), far},
+                dp),
+            3);
+  far.reach = 0.02;  // shorter than the 0.03 to the particle at (0.1, 0.1)
+  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, {far}, dp), 0);
+}
+
+// A box turned by 30 degrees: points are sided in the shape's own axes.
+TEST(RunDiagnostics, TheOutlineFollowsTheBodysPose) {
+  const Shape box = Shape::box_2d(0.2, 0.02);  // a plate 2 dp thick
+  const Real a = std::numbers::pi / 6;
+  const Vec<2> c(0.5, 0.5);
+  // Along the plate's long axis (cos a, -sin a) in (x, z) for a turn about
+  // +y, and across it: 0.09 along and 0.004 across is inside by 0.6 dp;
+  // 0.004 across but 0.11 along is outside; 0.015 across is outside.
+  const Vec3 along = Eigen::AngleAxisd(a, Vec3::UnitY()) * Vec3::UnitX();
+  const Vec3 across = Eigen::AngleAxisd(a, Vec3::UnitY()) * Vec3::UnitZ();
+  auto at = [&](Real u, Real w) {
+    return Vec<2>(c + from_world3<2>(u * along + w * across));
+  };
+  ParticleSet<2> ps;
+  for (const Vec<2>& x : {at(0.09, 0.004), at(-0.05, -0.003), at(0.11, 0.004), at(0.0, 0.015)})
+    ps.add(x, Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, {outline_of(box, c, a)}, dp), 2);
+  // Unturned, the first two lie 0.042 and 0.022 from the plate's mid-plane.
+  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, {outline_of(box, c, 0)}, dp), 0);
 }
 
 TEST(RunDiagnostics, InnerLayersAreNotTheSurface) {
@@ -67,7 +108,6 @@ TEST(RunDiagnostics, InnerLayersAreNotTheSurface) {
   for (std::size_t i = 0; i < ps.size() - 1; ++i) flagged += outer[ps.id[i]];
   EXPECT_EQ(flagged, static_cast<int>(n_outer));
   for (std::size_t i = 0; i < n_outer; ++i) EXPECT_TRUE(outer[ps.id[i]]) << i;
-  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, g, outer, dp), 1);
 }
 
 // A square shell (side 0.1, a particle every dp, corners with the diagonal
@@ -109,7 +149,6 @@ TEST(RunDiagnostics, FluidBesideACornerIsOutside) {
   EXPECT_NEAR(d[0], 0.002, 1e-12);
   RunDiagnostics<2>::plane_distances(inside, -1, ps, g, outer, dp, d, under);
   EXPECT_NEAR(d[0], -0.003, 1e-12);
-  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, g, outer, dp), 1);
 }
 
 TEST(RunDiagnostics, SignedGapsBetweenRingsAndToTheWalls) {
@@ -174,22 +213,6 @@ TEST(RunDiagnostics, DensityMassAndEnergyFigures) {
   // No bodies observed: no gaps.
   EXPECT_TRUE(j["min_body_wall_gap"].is_null());
   EXPECT_EQ(j["fluid_inside_bodies"]["max"].get<int>(), 0);
-}
-
-// A shell with a hole (a wedge's face without its particles near the
-// corner): fluid 1.15 dp beside the lone corner particle of the deck and 2 dp
-// under it is behind its plane but not under it: not inside; fluid 0.4 dp
-// beside it and 0.3 dp under is.
-TEST(RunDiagnostics, BehindALoneParticleBeyondTheShellIsNotInside) {
-  ParticleSet<2> ps;
-  for (int k = 0; k < 8; ++k)
-    ps.add(Vec<2>(0.31 + k * dp, 0.158), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Body, 0,
-           Vec<2>(0, 1));
-  ps.add(Vec<2>(0.31 - 0.0115, 0.138), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
-  ps.add(Vec<2>(0.31 - 0.004, 0.155), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
-  const auto g = grid_on(ps);
-  const auto outer = RunDiagnostics<2>::outer_layer(ps, g, dp);
-  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, g, outer, dp), 1);
 }
 
 }  // namespace
