@@ -208,16 +208,24 @@ PairScalars<Real> unit_pair() {
   return geo;
 }
 
-// The hydrostatic term of Fourtakas et al. (2019), as in DualSPHysics:
-// D_a = 2 delta h c0 sum_b (rho_b - rho_a - rho^H_ba) r_ab.grad_a W_ab / (r^2 + eta^2) V_b,
-// rho^H_ba = rho0 ((1 + rho0 |g| z_ab / B)^(1/gamma) - 1), z_ab = z_a - z_b.
-// In floatsph's form (rho_a - rho_b - hydro) the hydrostatic term must then be
-// hydro = -rho^H_ba = rho0 x/gamma (1 - (1/gamma - 1) x / 2) + O(x^3), x = rho0 g.r_ab / B.
-// (Fixed) sph/density_diffusion.h:42 has (1 + 0.5 (inv_gamma - 1) x): the
-// second-order term has the wrong sign (it expands about p_b = 0 instead of
-// p_a = 0, i.e. it is rho^H_ab with a and b swapped). Off by
-// rho0 (1/gamma)(1/gamma - 1) x^2, ~3e-3 kg/m3 for dz = 3 cm, c0 = 20.
-TEST(Diffusion, FourtakasHydrostaticTermMatchesPublishedForm) {
+// The density difference of a compressible column at rest (grad p = rho g,
+// Tait): (rho_b/rho0)^(gamma-1) = (rho_a/rho0)^(gamma-1) - (1 - 1/gamma) x,
+// x = rho0 g.r_ab / B; returns rho_a - rho_b for rho_a = rho0 (1 + u)^(1/gamma).
+Real compressible_column_difference(Real u, Real x, Real gamma = 7.0) {
+  const Real level = std::pow(1.0 + u, 1.0 / gamma);
+  const Real rho_b =
+      1000.0 * std::pow(std::pow(level, gamma - 1.0) - (1.0 - 1.0 / gamma) * x, 1.0 / (gamma - 1.0));
+  return 1000.0 * level - rho_b;
+}
+
+// At the free surface (p_a = 0) the hydrostatic term is, to first order, that
+// of Fourtakas et al. (2019) as in DualSPHysics,
+//   D_a = 2 delta h c0 sum_b (rho_b - rho_a - rho^H_ba) r_ab.grad_a W_ab / (r^2 + eta^2) V_b,
+//   rho^H_ba = rho0 ((1 + rho0 |g| z_ab / B)^(1/gamma) - 1), z_ab = z_a - z_b,
+// i.e. hydro = -rho^H_ba = rho0 x/gamma + O(x^2); to second order it is the
+// compressible column's (the published form takes p_b - p_a = rho0 g z_ab,
+// a column of density rho0, which the momentum equation does not hold).
+TEST(Diffusion, FourtakasHydrostaticTermAtTheSurfaceIsTheCompressibleColumn) {
   const Real c0 = 20.0, g = 9.81;
   const Real B = c0 * c0 * 1000.0 / 7.0;
   const FourtakasDiffusion f = unit_fourtakas(B);
@@ -231,18 +239,22 @@ TEST(Diffusion, FourtakasHydrostaticTermMatchesPublishedForm) {
     const Real rho_h_ba = f.rho0 * (std::pow(1.0 + f.rho0 * g * dz / B, 1.0 / 7.0) - 1.0);
     // Below (dz < 0) the hydrostatic density is higher: rho^H_a - rho^H_b > 0.
     EXPECT_EQ(hydro > 0.0, dz < 0.0) << "dz " << dz;
-    // First order: rho0 x / gamma.
+    // First order: rho0 x / gamma, the published form's.
     EXPECT_NEAR(hydro, f.rho0 * x / 7.0, f.rho0 * x * x) << "dz " << dz;
-    // To second order: the published form.
-    EXPECT_NEAR(hydro, -rho_h_ba, 2.0 * f.rho0 * std::abs(x * x * x))
-        << "dz " << dz << ": x = " << x << ", second-order term of the published form "
-        << -0.5 * f.rho0 / 7.0 * (1.0 / 7.0 - 1.0) * x * x;
+    EXPECT_NEAR(hydro, -rho_h_ba, f.rho0 * x * x) << "dz " << dz;
+    // Second order: the compressible column, which the published form misses
+    // by rho0 x^2 / (2 gamma^2).
+    // The expansion's third-order error is measured at 0.027 rho0 |x|^3.
+    const Real exact = compressible_column_difference(0.0, x);
+    EXPECT_NEAR(hydro, exact, 0.05 * f.rho0 * std::abs(x * x * x)) << "dz " << dz;
+    EXPECT_NEAR(-rho_h_ba - exact, f.rho0 * x * x / 98.0, 0.05 * f.rho0 * x * x / 98.0)
+        << "dz " << dz;
   }
 }
 
-// About the particle's own pressure p_a (u = p_a / B): the exact Tait
-// difference rho0 ((1 + u)^(1/gamma) - (1 + u - x)^(1/gamma)) to second order;
-// the form about p = 0 misses it by about (1 + u)^(1 - 1/gamma) - 1 of itself.
+// About the particle's own pressure p_a (u = p_a / B): the compressible
+// column's difference to second order; the form about p = 0 with rho0 g
+// misses it by about (1 + u)^(1 - 2/gamma) - 1 of itself.
 TEST(Diffusion, FourtakasHydrostaticTermAboutTheParticlesPressure) {
   const Real c0 = 20.0, g = 9.81;
   const Real B = c0 * c0 * 1000.0 / 7.0;
@@ -257,19 +269,26 @@ TEST(Diffusion, FourtakasHydrostaticTermAboutTheParticlesPressure) {
       const Real hydro =
           -f.rate(geo, 0.0, 1.0, gravity.dot(r), local, std::pow(1.0 + u, 1.0 / 7.0));
       const Real published = -f.rate(geo, 0.0, 1.0, gravity.dot(r));
-      const Real exact = f.rho0 * (std::pow(1.0 + u, 1.0 / 7.0) - std::pow(1.0 + u - x, 1.0 / 7.0));
-      // Second order in x.
-      const Real tol = 2.0 * f.rho0 * std::abs(x * x * x);
+      const Real exact = compressible_column_difference(u, x);
+      // A column of density rho0 about p_a (the form before): off by about
+      // u/gamma of itself.
+      const Real rho0_column =
+          f.rho0 * (std::pow(1.0 + u, 1.0 / 7.0) - std::pow(1.0 + u - x, 1.0 / 7.0));
+      // Second order in x (the third-order error measured 0.027 rho0 |x|^3).
+      const Real tol = 0.05 * f.rho0 * std::abs(x * x * x);
       EXPECT_NEAR(hydro, exact, tol) << "u " << u << " dz " << dz;
-      EXPECT_GT(std::abs(published - exact), 10.0 * tol) << "u " << u << " dz " << dz;
-      EXPECT_NEAR(published / exact, std::pow(1.0 + u, 1.0 - 1.0 / 7.0), 0.01 * u);
+      EXPECT_GT(std::abs(published - exact), 100.0 * tol) << "u " << u << " dz " << dz;
+      EXPECT_GT(std::abs(rho0_column - exact), 100.0 * tol) << "u " << u << " dz " << dz;
+      // The ratios to first order in u, up to the x^2 terms (0.1 |x|).
+      EXPECT_NEAR(published / exact, std::pow(1.0 + u, 1.0 - 2.0 / 7.0), 0.01 * u + 0.1 * std::abs(x));
+      EXPECT_NEAR(rho0_column / exact, std::pow(1.0 + u, -1.0 / 7.0), 0.01 * u + 0.1 * std::abs(x));
     }
   }
 }
 
 // Reference Fourtakas rates computed here, pair by pair, with the exact
 // (un-expanded) hydrostatic term; sign = +1 for the published orientation, -1
-// for a and b swapped; about_pa: about the particle's own pressure p_a (what
+// for a and b swapped (about_pa only with +1); about_pa: about the particle's own pressure p_a (what
 // density_diffusion.h expands), else about p = 0 (as published).
 std::vector<Real> reference_fourtakas(const ParticleSet<2>& ps, const SchemeOptions<2>& o,
                                       Real sign, bool about_pa = false) {
@@ -286,10 +305,18 @@ std::vector<Real> reference_fourtakas(const ParticleSet<2>& ps, const SchemeOpti
   for (int a = 0; a < static_cast<int>(ps.size()); ++a)
     grid.for_each_neighbor(a, ps.position, [&](int b, const Vec<2>& r, Real r2) {
       const Real F = W.grad_factor(std::sqrt(r2));
-      const Real u = about_pa ? eos.pressure(ps.density[a]) / eos.B() : 0.0;
-      const Real hydro =
-          -sign * o.rho0 *
-          (std::pow(1.0 + u + sign * k * r[1], 1.0 / o.gamma) - std::pow(1.0 + u, 1.0 / o.gamma));
+      // about_pa: the compressible column through a (the density difference
+      // the momentum equation holds at rest); else Fourtakas' published form.
+      Real hydro;
+      if (about_pa) {
+        const Real level = ps.density[a] / o.rho0;
+        hydro = o.rho0 * level -
+                o.rho0 * std::pow(std::pow(level, o.gamma - 1.0) +
+                                      (1.0 - 1.0 / o.gamma) * sign * k * r[1],
+                                  1.0 / (o.gamma - 1.0));
+      } else {
+        hydro = -sign * o.rho0 * (std::pow(1.0 + sign * k * r[1], 1.0 / o.gamma) - 1.0);
+      }
       out[a] += C * (ps.density[a] - ps.density[b] - hydro) * r2 * F / (r2 + eta2) * ps.mass[b] /
                 ps.density[b];
     });
@@ -324,7 +351,14 @@ TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
   ParticleSet<2> base = test::fluid_block<2>(Vec<2>(0.0, 0.0), Vec<2>(0.4, H), kDp);
   TaitEquationOfState eos;
   eos.c0 = c0;
-  set_hydrostatic_density(base, eos, Vec<2>(0.0, -g), kDp);
+  // The column the momentum equation holds at rest, grad p = rho g:
+  // (rho/rho0)^(gamma-1) = 1 + (1 - 1/gamma) rho0 g depth / B (the lattice's
+  // set_hydrostatic_density takes p = rho0 g depth, within 0.25 % of it here).
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    const Real depth = H - base.position[i][1];
+    base.density[i] = eos.rho0 * std::pow(1.0 + (1.0 - 1.0 / eos.gamma) * eos.rho0 * g * depth / eos.B(),
+                                          1.0 / (eos.gamma - 1.0));
+  }
   auto opt = diffusion_only(DiffusionType::Molteni);
   opt.c0 = c0;
   opt.gravity = Vec<2>(0.0, -g);
@@ -371,10 +405,12 @@ TEST(Diffusion, FourtakasKeepsHydrostaticProfile) {
   EXPECT_LT(worst_p, 0.25);
 
   EXPECT_GT(m.max_all, 1.0);  // kg/m3/s: Molteni is far from zero
-  // Tighter for the form about p_a: measured 1.4e-4, 1.2e-6 and 1.2e-4.
-  EXPECT_LT(f.max_all, 1e-3 * m.max_all);
-  EXPECT_LT(f.max_upper, 1e-4 * m.max_upper);
-  EXPECT_LT(worst_f, 2e-3);
+  // Tighter for the compressible column about p_a: measured 8.6e-7, 8.6e-7
+  // and 1.6e-6 (with rho0 g in place of rho_a g, as before: 1.4e-4, 1.2e-6
+  // and 1.2e-4 on the lattice's column).
+  EXPECT_LT(f.max_all, 1e-5 * m.max_all);
+  EXPECT_LT(f.max_upper, 1e-5 * m.max_upper);
+  EXPECT_LT(worst_f, 1e-4);
 }
 
 }  // namespace

@@ -125,11 +125,12 @@ Derivatives<Dim> brute_force(const SchemeOptions<Dim>& o, const ParticleSet<Dim>
       if (fluid_a && fluid_b) {
         Real rho_ab = rho_a - rho_b;
         if (o.diffusion == DiffusionType::Fourtakas) {
-          // Fourtakas et al. (2019): minus the hydrostatic difference, to second order.
-          // About p_a: x' = x B / (B + p_a), level (1 + p_a/B)^(1/gamma).
-          const Real x = o.rho0 / B * o.gravity.dot(r) * B / (B + p[a]);
+          // Fourtakas et al. (2019): minus the hydrostatic difference, to second
+          // order, of the compressible column through a (grad p = rho g):
+          // x' = x level B / (B + p_a), level = (1 + p_a/B)^(1/gamma).
           const Real level = std::pow(1.0 + p[a] / B, 1.0 / o.gamma);
-          rho_ab -= o.rho0 / o.gamma * level * x * (1.0 - 0.5 * (1.0 / o.gamma - 1.0) * x);
+          const Real x = o.rho0 / B * o.gravity.dot(r) * B / (B + p[a]) * level;
+          rho_ab -= o.rho0 / o.gamma * level * x * (1.0 - (1.0 / o.gamma - 0.5) * x);
         }
         if (o.diffusion != DiffusionType::None)
           drho += coeff * rho_ab * rr * rr * F / (rr * rr + eta2) * mb / rho_b;
