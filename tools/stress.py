@@ -196,7 +196,7 @@ ITEMS = {
 RESOLUTIONS = """\
 Resolutions (coarse, chosen so the whole matrix fits in 60 minutes on 2
 cores at one thread per run): item 1 2D dp = 0.01 m (water 0.2 m deep,
-20 particles), 3D dp = 0.04 m (0.24 m, 6 particles), box 0.12 x 0.08 m at
+20 particles), 3D dp = 0.02 m (0.24 m, 12 particles), box 0.12 x 0.08 m at
 dp = 0.02; item 2 dp = 0.02 m, cylinder D = 0.12 m (6 particles across) in
 a 0.6 m x 0.45 m tank, 0.4 s; item 3 dp = 0.02 m, cylinder D = 0.12 m,
 wedge breadth 0.24 m, water 0.3 m; item 4 the study's exit geometry (D = 0.5 m,

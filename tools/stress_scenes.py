@@ -77,14 +77,15 @@ def item1(preset):
     s["probes"].append({"name": "p_bottom", "type": "pressure", "at": [r4(W / 2), r4(2 * h)]})
     rows.append(Row(s["name"], 1, preset, s, 600, ("hydrostatic", "rest"),
                     info={"depth": H, "probe_z": 2 * h}))
-    # 3D still water, 20 s.
-    dp, W, H = 0.04, 0.24, 0.24
+    # 3D still water, 20 s, 12 particles deep (6 deep, dp 0.04, read +3.6 %
+    # with the probe's kernel spanning the whole depth).
+    dp, W, H = 0.02, 0.24, 0.24
     h = 1.5 * dp if preset == "modern" else 1.3 * dp
     s = base("still_water_3d_20s_" + preset, 3, 20.0, dp, [W, W, 0.3], layer(W, H, 3, W),
              preset, probe=0.1)
     s["probes"].append({"name": "p_bottom", "type": "pressure",
                         "at": [r4(W / 2), r4(W / 2), r4(2 * h)]})
-    rows.append(Row(s["name"], 1, preset, s, 600, ("hydrostatic", "rest"),
+    rows.append(Row(s["name"], 1, preset, s, 1500, ("hydrostatic", "rest"),
                     info={"depth": H, "probe_z": 2 * h}))
     # A 2D box of density 500 at its equilibrium (draft half its height), 60 s.
     dp, W, H = 0.02, 0.6, 0.2
