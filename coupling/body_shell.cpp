@@ -152,11 +152,38 @@ void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c,
 
 }  // namespace
 
+namespace {
+
+Real deepest_inside(const Shape& shape, Real dp) {
+  // Per axis: dp/4, finer across a part thinner than 2 dp, at most 65 points;
+  // the grid is centred on the bounding box, so a plate's mid-plane is on it.
+  const BoundingBox box = shape.bounding_box();
+  const Vec3 mid = 0.5 * (box.min + box.max), extent = box.max - box.min;
+  Real step[3];
+  int half[3];
+  for (int d = 0; d < 3; ++d) {
+    step[d] = std::max(extent[d] / 64.0, std::min(0.25 * dp, extent[d] / 8.0));
+    half[d] = (shape.is_2d() && d == 1) ? 0 : static_cast<int>(std::ceil(0.5 * extent[d] / step[d]));
+  }
+  Real deepest = 0;
+  for (int i = -half[0]; i <= half[0]; ++i)
+    for (int j = -half[1]; j <= half[1]; ++j)
+      for (int k = -half[2]; k <= half[2]; ++k) {
+        const Vec3 x(mid[0] + i * step[0], (shape.is_2d() ? 0.0 : mid[1] + j * step[1]),
+                     mid[2] + k * step[2]);
+        deepest = std::max(deepest, -shape.signed_distance(x));
+      }
+  return deepest;
+}
+
+}  // namespace
+
 BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,
                       const Eigen::Quaterniond& R, const ShellPlacement& p) {
   BodyShell s;
   s.shape = shape;
   s.shape_com = com;
+  s.inner_depth = deepest_inside(shape, p.dp);
   switch (p.layout) {
     case ShellLayout::Surface:
       surface_shell(shape, com, p, s);

@@ -28,6 +28,11 @@ struct BodyShell {
   // coordinates s - shape_com (the run diagnostics side fluid with it).
   Shape shape;
   Vec3 shape_com = Vec3::Zero();
+  // The depth of the shape's deepest point under its surface (the largest
+  // inscribed radius), sampled on a grid centred on the bounding box, dp/4
+  // apart (finer across parts thinner than 2 dp, at most 65 points a side):
+  // a plate one dp thick reads dp/2.
+  Real inner_depth = 0;
 };
 
 struct ShellPlacement {

@@ -93,6 +93,11 @@ void RunDiagnostics<Dim>::plane_distances(const Vec<Dim>& p, int skip_body,
 }
 
 template <int Dim>
+Real RunDiagnostics<Dim>::counted_depth(const BodyOutline& o, Real dp) {
+  return std::min(0.5 * dp, 0.5 * o.inner_depth);
+}
+
+template <int Dim>
 int RunDiagnostics<Dim>::fluid_inside_bodies(const ParticleSet<Dim>& ps,
                                              const std::vector<BodyOutline>& outlines, Real dp,
                                              Deepest* deepest) {
@@ -101,10 +106,14 @@ int RunDiagnostics<Dim>::fluid_inside_bodies(const ParticleSet<Dim>& ps,
     if (ps.kind[i] != ParticleKind::Fluid || !ps.position[i].allFinite()) continue;
     const Vec3 w = to_world3<Dim>(ps.position[i]);
     Real depth = -std::numeric_limits<Real>::infinity();
-    for (const BodyOutline& o : outlines)
-      if ((w - o.center).squaredNorm() <= o.reach * o.reach)
-        depth = std::max(depth, -o.signed_distance(w));
-    if (depth > 0.5 * dp) ++inside;
+    bool in = false;
+    for (const BodyOutline& o : outlines) {
+      if ((w - o.center).squaredNorm() > o.reach * o.reach) continue;
+      const Real d = -o.signed_distance(w);
+      depth = std::max(depth, d);
+      in = in || d > counted_depth(o, dp);
+    }
+    inside += in;
     if (deepest && depth > deepest->depth) *deepest = Deepest{depth, static_cast<int>(i)};
   }
   return inside;

@@ -49,17 +49,21 @@ class RunDiagnostics {
   static void plane_distances(const Vec<Dim>& p, int skip_body, const ParticleSet<Dim>& ps,
                               const NeighborGrid<Dim>& grid, const std::vector<char>& outer,
                               Real dp, std::vector<Real>& d, std::vector<char>& under);
-  // Fluid particles inside a body: more than dp/2 inside its true outline
-  // (a fluid particle at rest against a shell lies about dp/2 outside it).
-  // Counted against the shapes, not the shell: the outer shell layer's
-  // planes side fluid beyond an acute corner or above a plate one dp thick
-  // (one merged layer, one normal) with the wrong face.
+  // Fluid particles inside a body: deeper inside its true outline than
+  // counted_depth() (a fluid particle at rest against a shell lies about
+  // dp/2 outside it). Counted against the shapes, not the shell: the outer
+  // shell layer's planes side fluid beyond an acute corner or above a plate
+  // one dp thick (one merged layer, one normal) with the wrong face.
   // `deepest` (when given): the depth inside the outline of the deepest
   // fluid particle near a body (negative: outside), its index in ps.
   struct Deepest {
     Real depth = -std::numeric_limits<Real>::infinity();
     int index = -1;
   };
+  // dp/2 (the outer shell layer's depth), or half the body's inner depth
+  // where it is thinner (a plate one dp thick: dp/4, so that fluid at its
+  // mid-plane, where its one shell layer lies, counts).
+  static Real counted_depth(const BodyOutline& o, Real dp);
   static int fluid_inside_bodies(const ParticleSet<Dim>& ps,
                                  const std::vector<BodyOutline>& outlines, Real dp,
                                  Deepest* deepest = nullptr);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "coupling/body_shell.h"
 #include "coupling/run_diagnostics.h"
 
 namespace floatsph {
@@ -91,6 +92,30 @@ TEST(RunDiagnostics, TheOutlineFollowsTheBodysPose) {
   EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, {outline_of(box, c, a)}, dp), 2);
   // Unturned, the first two lie 0.042 and 0.022 from the plate's mid-plane.
   EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, {outline_of(box, c, 0)}, dp), 0);
+}
+
+// A plate one dp thick: its shell is one merged layer at the mid-plane,
+// dp/2 deep, so no fluid gets dp/2 inside it; fluid counts from dp/4
+// (half its inner depth, which the shell records).
+TEST(RunDiagnostics, InsideAThinPlateCountsFromHalfItsDepth) {
+  const Shape plate = Shape::box_2d(0.2, dp);
+  ShellPlacement placement;
+  placement.dp = dp;
+  const BodyShell shell =
+      build_shell(plate, Vec3::Zero(), Vec3::Zero(), Eigen::Quaterniond::Identity(), placement);
+  EXPECT_NEAR(shell.inner_depth, 0.5 * dp, 0.05 * dp);
+  BodyOutline o = outline_of(plate, Vec<2>(0.5, 0.5));
+  o.inner_depth = shell.inner_depth;
+  EXPECT_NEAR(RunDiagnostics<2>::counted_depth(o, dp), 0.25 * dp, 0.03 * dp);
+  ParticleSet<2> ps;
+  // 0.1 dp from the mid-plane (0.4 dp inside) and 0.3 dp from it (0.2 dp in).
+  ps.add(Vec<2>(0.5, 0.5 + 0.001), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  ps.add(Vec<2>(0.52, 0.5 - 0.003), Vec<2>::Zero(), 1000, 0.1, ParticleKind::Fluid);
+  EXPECT_EQ(RunDiagnostics<2>::fluid_inside_bodies(ps, {o}, dp), 1);
+  // A thick body keeps dp/2: a circle 10 dp across reads its radius.
+  const BodyShell disc = build_shell(Shape::circle_2d(0.05), Vec3::Zero(), Vec3::Zero(),
+                                     Eigen::Quaterniond::Identity(), placement);
+  EXPECT_NEAR(disc.inner_depth, 0.05, 0.003);
 }
 
 TEST(RunDiagnostics, InnerLayersAreNotTheSurface) {

@@ -2,11 +2,11 @@
 name: still_water_2d_60s_paper
 dimension: 2
 time: {end: 60.0, output_interval: 60.0, probe_interval: 0.1}
-fluid: {dp: 0.02, sound_speed: auto, blocks: [{box: {min: [0.0, 0.0], max: [0.4, 0.2]}}]}
+fluid: {dp: 0.01, sound_speed: auto, blocks: [{box: {min: [0.0, 0.0], max: [0.4, 0.2]}}]}
 domain: {tank: {min: [0.0, 0.0], max: [0.4, 0.3], open_top: false}}
 scheme: {preset: paper}
 output: {particles: false}
 probes:
   - {name: ke, type: kinetic_energy}
   - {name: mass, type: mass}
-  - {name: p_bottom, type: pressure, at: [0.2, 0.052]}
+  - {name: p_bottom, type: pressure, at: [0.2, 0.026]}

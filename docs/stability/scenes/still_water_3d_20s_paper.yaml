@@ -2,11 +2,11 @@
 name: still_water_3d_20s_paper
 dimension: 3
 time: {end: 20.0, output_interval: 20.0, probe_interval: 0.1}
-fluid: {dp: 0.04, sound_speed: auto, blocks: [{box: {min: [0.0, 0.0, 0.0], max: [0.24, 0.24, 0.24]}}]}
+fluid: {dp: 0.02, sound_speed: auto, blocks: [{box: {min: [0.0, 0.0, 0.0], max: [0.24, 0.24, 0.24]}}]}
 domain: {tank: {min: [0.0, 0.0, 0.0], max: [0.24, 0.24, 0.3], open_top: false}}
 scheme: {preset: paper}
 output: {particles: false}
 probes:
   - {name: ke, type: kinetic_energy}
   - {name: mass, type: mass}
-  - {name: p_bottom, type: pressure, at: [0.12, 0.12, 0.104]}
+  - {name: p_bottom, type: pressure, at: [0.12, 0.12, 0.052]}
