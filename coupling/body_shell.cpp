@@ -176,6 +176,18 @@ Real deepest_inside(const Shape& shape, Real dp) {
   return deepest;
 }
 
+Real farthest_corner(const Shape& shape, const Vec3& com) {
+  const BoundingBox box = shape.bounding_box();
+  Real reach = 0;
+  for (int k = 0; k < 8; ++k) {
+    Vec3 corner((k & 1) ? box.max[0] : box.min[0], (k & 2) ? box.max[1] : box.min[1],
+                (k & 4) ? box.max[2] : box.min[2]);
+    if (shape.is_2d()) corner[1] = com[1];  // a 2D shape's unit depth is not an extent
+    reach = std::max(reach, (corner - com).norm());
+  }
+  return reach;
+}
+
 }  // namespace
 
 BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,
@@ -184,6 +196,7 @@ BodyShell build_shell(const Shape& shape, const Vec3& com, const Vec3& c,
   s.shape = shape;
   s.shape_com = com;
   s.inner_depth = deepest_inside(shape, p.dp);
+  s.reach = farthest_corner(shape, com);
   switch (p.layout) {
     case ShellLayout::Surface:
       surface_shell(shape, com, p, s);

@@ -33,6 +33,9 @@ struct BodyShell {
   // apart (finer across parts thinner than 2 dp, at most 65 points a side):
   // a plate one dp thick reads dp/2.
   Real inner_depth = 0;
+  // The farthest corner of the shape's bounding box from shape_com (in the
+  // x-z plane for a 2D shape): no point of the body lies farther.
+  Real reach = 0;
 };
 
 struct ShellPlacement {

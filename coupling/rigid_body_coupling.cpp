@@ -82,12 +82,7 @@ std::vector<BodyOutline> RigidBodyCoupling<Dim>::outlines(Real t) const {
     o.center = p.center;
     o.rotation = p.rotation;
     o.inner_depth = sh.inner_depth;
-    const BoundingBox box = sh.shape.bounding_box();
-    for (int k = 0; k < 8; ++k) {
-      const Vec3 corner((k & 1) ? box.max[0] : box.min[0], (k & 2) ? box.max[1] : box.min[1],
-                        (k & 4) ? box.max[2] : box.min[2]);
-      o.reach = std::max(o.reach, (corner - sh.shape_com).norm());
-    }
+    o.reach = sh.reach;
     out.push_back(o);
   }
   return out;
