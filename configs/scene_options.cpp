@@ -239,10 +239,14 @@ std::vector<SceneOption> build_table() {
   t.push_back(group("coupling.added_mass", ShortForm::FirstKey,
                     "added-mass stabilisation of the body update"));
   t.push_back(value("coupling.added_mass.model", FLOATSPH_MEMBER(coupling.added_mass), kAny,
-                    "auto (displaced for bodies lighter than half the fluid, and for bodies lighter than the fluid at intervals over 10 steps), displaced or none"));
+                    "auto (displaced for bodies lighter than half the fluid, and for bodies "
+                    "lighter than the fluid at intervals over 10 steps), displaced or none"));
   t.push_back(value("coupling.added_mass.coefficient",
                     FLOATSPH_MEMBER(coupling.added_mass_coefficient), kPositive,
                     "multiplies the displaced estimate"));
+  t.push_back(value("coupling.exclude_fluid", FLOATSPH_MEMBER(coupling.exclude_fluid), kAny,
+                    "move fluid found over dp/4 inside a body back onto its outline after each "
+                    "step, its momentum to the body (modern: true, paper: false)"));
   t.push_back(group("collisions", ShortForm::Switch, "body-body and body-tank contacts"));
   t.push_back(value("collisions.enabled", FLOATSPH_MEMBER(collisions.enabled), kAny, "on or off"));
 

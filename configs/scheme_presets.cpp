@@ -69,6 +69,7 @@ CouplingConfig coupling_preset(Preset preset) {
     case Preset::Paper:
       c.interval_steps = 10;
       c.force = WrenchMethod::PressureIntegration;
+      c.exclude_fluid = false;  // the study has no such step
       break;
   }
   return c;

@@ -33,6 +33,9 @@ struct DisplacedFluid {
   Real mass = 0;                          // fluid density * body measure, kg (kg/m in 2D)
   Vec3 principal_moments = Vec3::Zero();  // that fluid's principal moments (body's axes)
   Mat3 inertia = Mat3::Zero();            // about the centre of mass, shape axes
+  // The time over which the fluid's reaction to the body's acceleration
+  // builds up (0: at once), s.
+  Real memory = 0;
 };
 
 // The fluid filling the body, with the body's own (scaled) inertia: a

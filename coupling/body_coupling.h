@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "bodies/shape.h"
+#include "coupling/fluid_exclusion.h"
 #include "sph/derivatives.h"
 #include "sph/fluid_solver.h"
 #include "sph/io/binary_stream.h"
@@ -23,21 +23,6 @@ struct MooringReport {
   std::string name;
   Real substep = 0;
   long long steps = 0;
-};
-
-// A body's true outline at one time: a world point w lies at shape
-// coordinates com + R^T (w - center); no point of the shape is farther than
-// `reach` from the centre; `inner_depth` is the depth of its deepest point.
-struct BodyOutline {
-  const Shape* shape = nullptr;
-  Vec3 com = Vec3::Zero();
-  Vec3 center = Vec3::Zero();
-  Mat3 rotation = Mat3::Identity();
-  Real reach = 0;
-  Real inner_depth = std::numeric_limits<Real>::infinity();
-  Real signed_distance(const Vec3& w) const {
-    return shape->signed_distance(com + rotation.transpose() * (w - center));
-  }
 };
 
 template <int Dim>
@@ -59,6 +44,10 @@ class BodyCoupling {
   virtual int body_count() const = 0;
   // Every body's outline as placed at time t.
   virtual std::vector<BodyOutline> outlines(Real t) const = 0;
+  // After a step, with the shells placed at t: fluid deeper inside a body
+  // than exclusion_limit is moved back onto its outline, and the momentum
+  // it loses goes to the body (coupling/fluid_exclusion.h).
+  virtual ExclusionResult keep_fluid_out(Real t, ParticleSet<Dim>& ps, Real dp) = 0;
   virtual int mooring_count() const = 0;
   virtual std::vector<MooringReport> mooring_reports() const = 0;
   // Seconds spent in the body engine and shell placement.

@@ -1,5 +1,6 @@
 #include "coupling/body_coupling_factory.h"
 
+#include <cstdlib>
 #include <map>
 
 #include "configs/config_error.h"
@@ -25,6 +26,7 @@ CouplingSettings coupling_settings_from(const SceneConfig& s) {
   cs.interval_steps = s.coupling.interval_steps;
   cs.body_substeps = s.coupling.body_substeps;
   cs.added_mass_coefficient = s.coupling.added_mass_coefficient;
+  cs.exclude_fluid = s.coupling.exclude_fluid;
   return cs;
 }
 
@@ -72,9 +74,11 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
       // acoustic time, so the share of the added mass m_a an interval sees
       // grows with its length (a 500 kg/m3 circle, m_a = 2 m, holds at 10
       // steps and blows up at 20, docs/stability).
-      const bool needs = f.mass > 2 * d.mass ||
-                         (f.mass > d.mass && s.coupling.interval_steps > kAutoLongInterval);
+      const bool needs =
+          f.mass > 2 * d.mass || (f.mass > d.mass && s.coupling.interval_steps > kAutoLongInterval);
       if (s.coupling.added_mass == AddedMassModel::Auto && !needs) f = {};
+      static const double tau = getenv("FSPH_TAU") ? atof(getenv("FSPH_TAU")) : 0.0;
+      f.memory = tau * shells[cs.displaced.size()].reach / o.c0;
       cs.displaced.push_back(f);
     }
   }

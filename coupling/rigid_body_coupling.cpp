@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace floatsph {
@@ -35,6 +36,8 @@ RigidBodyCoupling<Dim>::RigidBodyCoupling(std::unique_ptr<BodyEngine> engine,
   last_pairwise_.assign(n, Wrench{});
   last_pressure_.assign(n, Wrench{});
   added_.assign(n, AddedInertia{});
+  lagged_linear_.assign(n, Vec3::Zero());
+  lagged_angular_.assign(n, Vec3::Zero());
   if (!settings_.displaced.empty() && static_cast<int>(settings_.displaced.size()) != n)
     throw std::logic_error("added-mass stabilisation: one displaced-fluid entry per body");
 }
@@ -86,6 +89,26 @@ std::vector<BodyOutline> RigidBodyCoupling<Dim>::outlines(Real t) const {
     out.push_back(o);
   }
   return out;
+}
+
+template <int Dim>
+ExclusionResult RigidBodyCoupling<Dim>::keep_fluid_out(Real t, ParticleSet<Dim>& ps, Real dp) {
+  if (!settings_.exclude_fluid) return {};
+  const double t0 = omp_get_wtime();
+  std::vector<ExcludingBody> bodies;
+  const std::vector<BodyOutline> o = outlines(t);
+  for (int b = 0; b < body_count(); ++b) {
+    const RigidPose p = pose_at(b, t);
+    bodies.push_back({o[b], p.velocity, p.angular_velocity, exclusion_limit(o[b], dp)});
+  }
+  ExclusionResult r = exclude_fluid(ps, bodies);
+  // The impulses join the interval's accumulated wrench (force times dt).
+  for (int b = 0; b < body_count(); ++b) {
+    accumulated_[b].force += r.impulse[b];
+    accumulated_[b].moment += r.angular_impulse[b];
+  }
+  seconds_ += omp_get_wtime() - t0;
+  return r;
 }
 
 template <int Dim>
@@ -200,8 +223,11 @@ void RigidBodyCoupling<Dim>::after_fluid_step(Real t, Real dt, const ParticleSet
                                             settings_.added_mass_coefficient);
         const BodyState& s = start_[b];
         const Mat3 R = s.orientation.toRotationMatrix();
-        force += added_[b].mass * s.linear_acceleration;
-        moment += R * added_[b].inertia * R.transpose() * s.angular_acceleration;
+        static const double kappa = getenv("FSPH_K") ? atof(getenv("FSPH_K")) : 0.0;
+        const Vec3 al = kappa * s.linear_acceleration + (1 - kappa) * lagged_linear_[b];
+        const Vec3 aa = kappa * s.angular_acceleration + (1 - kappa) * lagged_angular_[b];
+        force += added_[b].mass * al;
+        moment += R * added_[b].inertia * R.transpose() * aa;
         engine_->set_added_inertia(b, added_[b].mass, added_[b].principal_moments);
       }
       engine_->set_fluid_wrench(b, force, moment);
@@ -211,6 +237,10 @@ void RigidBodyCoupling<Dim>::after_fluid_step(Real t, Real dt, const ParticleSet
     for (int b = 0; b < body_count(); ++b) {
       start_[b] = engine_->state(b);
       accumulated_[b] = Wrench{};
+      const Real memory = settings_.displaced.empty() ? 0 : settings_.displaced[b].memory;
+      const Real lag = memory > 0 ? 1 - std::exp(-accumulated_dt_ / memory) : 1;
+      lagged_linear_[b] += lag * (start_[b].linear_acceleration - lagged_linear_[b]);
+      lagged_angular_[b] += lag * (start_[b].angular_acceleration - lagged_angular_[b]);
     }
     interval_start_ = t;
     accumulated_dt_ = 0.0;

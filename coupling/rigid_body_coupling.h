@@ -72,6 +72,9 @@ struct CouplingSettings {
   // none for no stabilisation.
   std::vector<DisplacedFluid> displaced;
   Real added_mass_coefficient = 1.0;
+  // Fluid deeper inside a body than exclusion_limit is moved back onto its
+  // outline after each step (coupling/fluid_exclusion.h).
+  bool exclude_fluid = true;
 };
 
 template <int Dim>
@@ -90,6 +93,7 @@ class RigidBodyCoupling final : public BodyCoupling<Dim> {
   void record(Real t, CsvSeries& bodies, CsvSeries& moorings) const override;
   int body_count() const override { return static_cast<int>(names_.size()); }
   std::vector<BodyOutline> outlines(Real t) const override;
+  ExclusionResult keep_fluid_out(Real t, ParticleSet<Dim>& ps, Real dp) override;
   int mooring_count() const override { return static_cast<int>(mooring_names_.size()); }
   std::vector<MooringReport> mooring_reports() const override;
   double body_seconds() const override { return seconds_; }
@@ -134,6 +138,9 @@ class RigidBodyCoupling final : public BodyCoupling<Dim> {
   Real interval_start_ = 0.0;
   std::vector<Wrench> accumulated_, last_, last_pairwise_, last_pressure_;
   std::vector<AddedInertia> added_;
+  // The body's accelerations as the fluid's delayed reaction sees them: a
+  // first-order lag of the interval accelerations (coupling/added_mass.h).
+  std::vector<Vec3> lagged_linear_, lagged_angular_;
   Real accumulated_dt_ = 0.0;
   int steps_in_interval_ = 0;
   double seconds_ = 0.0;

@@ -30,6 +30,8 @@ void RigidBodyCoupling<Dim>::save_state(BinaryWriter& out) const {
   put_wrenches(out, last_);
   put_wrenches(out, last_pairwise_);
   put_wrenches(out, last_pressure_);
+  for (std::size_t b = 0; b < start_.size(); ++b)
+    out.put(lagged_linear_[b]), out.put(lagged_angular_[b]);
   engine_->save_state(out);
 }
 
@@ -45,6 +47,8 @@ void RigidBodyCoupling<Dim>::restore_state(BinaryReader& in) {
   get_wrenches(in, last_);
   get_wrenches(in, last_pairwise_);
   get_wrenches(in, last_pressure_);
+  for (std::size_t b = 0; b < start_.size(); ++b)
+    in.get(lagged_linear_[b]), in.get(lagged_angular_[b]);
   engine_->restore_state(in);
 }
 

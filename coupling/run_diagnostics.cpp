@@ -169,6 +169,17 @@ void RunDiagnostics<Dim>::observe_bodies(Real t, const ParticleSet<Dim>& ps,
 }
 
 template <int Dim>
+void RunDiagnostics<Dim>::observe_exclusion(Real t, const ExclusionResult& r,
+                                            const ParticleSet<Dim>& ps) {
+  if (r.moved == 0) return;
+  excluded_moves_ += r.moved;
+  ++excluded_steps_;
+  if (!excluded_deepest_.seen || r.deepest / dp_ > excluded_deepest_.value)
+    excluded_deepest_ =
+        Extreme{r.deepest / dp_, t, from_world3<Dim>(r.where), ps.id[r.particle], true};
+}
+
+template <int Dim>
 nlohmann::ordered_json RunDiagnostics<Dim>::to_json() const {
   nlohmann::ordered_json j;
   j["since"] = t0_;
@@ -193,6 +204,12 @@ nlohmann::ordered_json RunDiagnostics<Dim>::to_json() const {
                                            {"t", deepest_.t},
                                            {"at", point_json<Dim>(deepest_.where)},
                                            {"particle", deepest_.id}};
+  j["fluid_excluded"] = {{"moves", excluded_moves_}, {"steps", excluded_steps_}};
+  if (excluded_deepest_.seen)
+    j["fluid_excluded"]["deepest"] = {{"depth_dp", excluded_deepest_.value},
+                                      {"t", excluded_deepest_.t},
+                                      {"at", point_json<Dim>(excluded_deepest_.where)},
+                                      {"particle", excluded_deepest_.id}};
   j["min_body_wall_gap"] = gap(wall_gap_);
   j["min_body_body_gap"] = gap(body_gap_);
   return j;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "coupling/body_coupling.h"
+#include "coupling/fluid_exclusion.h"
 #include "sph/neighbor_grid.h"
 #include "sph/particle_set.h"
 
@@ -31,6 +32,10 @@ class RunDiagnostics {
   // `outlines`: the bodies' true shapes as placed at t.
   void observe_bodies(Real t, const ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
                       const std::vector<BodyOutline>& outlines);
+
+  // After each step: the fluid the exclusion moved back out of the bodies
+  // (coupling/fluid_exclusion.h), counted and its deepest kept.
+  void observe_exclusion(Real t, const ExclusionResult& r, const ParticleSet<Dim>& ps);
 
   // Flags, by particle id, of the shell particles on a body's outer layer:
   // no shell particle of the same body within the grid radius lies in front
@@ -95,7 +100,10 @@ class RunDiagnostics {
   std::vector<char> outer_;  // outer_layer(), found at the first observe_bodies()
   int inside_end_ = 0;
   Extreme inside_max_, wall_gap_, body_gap_;
-  Extreme deepest_;  // the deepest fluid particle inside a body (value in dp)
+  Extreme deepest_;               // the deepest fluid particle inside a body (value in dp)
+  long long excluded_moves_ = 0;  // fluid particles moved out of a body, summed over steps
+  long long excluded_steps_ = 0;  // steps that moved any
+  Extreme excluded_deepest_;      // the deepest of them before its move (value in dp)
 };
 
 }  // namespace floatsph

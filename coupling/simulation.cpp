@@ -221,6 +221,11 @@ RunResult Simulation<Dim>::run() {
         // Shells at the end of the step, from the engine's new pose when the
         // interval just ended: probes and snapshots see the bodies where they are.
         bodies_->place_shells(solver_->time(), solver_->particles());
+        // Fluid the step carried into a body goes back onto its outline.
+        diagnostics_->observe_exclusion(
+            solver_->time(),
+            bodies_->keep_fluid_out(solver_->time(), solver_->particles(), solver_->options().dp),
+            solver_->particles());
       }
       // Fluid that left the domain box is removed (or a fault), after a
       // guard that no particle is NaN or a runaway.

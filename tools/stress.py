@@ -349,14 +349,9 @@ def select(args):
 
 # Quick rows that fail one check for a known, unfixed reason, with that
 # check's text as the figures print it; everything else about these rows
-# must still pass. The 30 deg wedge's count of fluid inside is mostly the
-# diagnostic's: beyond an acute corner, fluid outside the inclined face lies
-# behind the deck's outer particles, the only ones within 2 h (FINDINGS.md,
-# "Fluid inside bodies": against the true outline at most 1 particle,
-# 0.6 dp in, where the diagnostic reads 5).
-KNOWN_QUICK_DEFECTS = {
-    "entry_wedge30_v06_modern": "fluid inside bodies",
-}
+# must still pass. None now (the 30 deg wedge's fluid inside is kept out
+# since coupling.exclude_fluid, FINDINGS.md section 0).
+KNOWN_QUICK_DEFECTS = {}
 
 
 def main(argv=None):

@@ -231,6 +231,14 @@ def check_no_leak(row, res):
     deep = d.get("deepest")
     if deep:
         text += ", the deepest %.2f dp inside at t = %.3g s" % (deep["depth_dp"], deep["t"])
+    # What coupling.exclude_fluid moved back out on the way (it keeps the
+    # count above at 0; this says how porous the shell was).
+    x = res["summary"].get("diagnostics", {}).get("fluid_excluded")
+    if x and x.get("moves"):
+        text += "; kept out: %d moves in %d steps" % (x["moves"], x["steps"])
+        if x.get("deepest"):
+            text += ", the deepest %.2f dp in at t = %.3g s" % (x["deepest"]["depth_dp"],
+                                                              x["deepest"]["t"])
     return d["max"] == 0, text
 
 

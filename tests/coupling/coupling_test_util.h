@@ -30,7 +30,8 @@ namespace floatsph::test {
 namespace fs = std::filesystem;
 
 // The fluid and the bodies of a scene, advanced one fluid step at a time as
-// Simulation::run does (solver step, then the coupling's after_fluid_step).
+// Simulation::run does (solver step, then the coupling's after_fluid_step,
+// the shells placed at the step's end and the fluid exclusion).
 template <int Dim>
 struct CoupledRun {
   SceneConfig scene;
@@ -51,11 +52,19 @@ struct CoupledRun {
   ParticleSet<Dim>& particles() { return solver->particles(); }
   Real time() const { return solver->time(); }
 
-  // One fluid step (capped at t_end) and the coupling after it; returns dt.
+  // What the fluid exclusion did after the last step.
+  ExclusionResult excluded;
+
+  // One fluid step (capped at t_end) and the coupling after it (shells at
+  // the step's end, fluid kept out of the bodies); returns dt.
   Real step(Real t_end = 1e30) {
     const Real dt = solver->step(t_end - solver->time());
-    if (coupling) coupling->after_fluid_step(solver->time(), dt, solver->particles(),
-                                             solver->derivatives());
+    if (coupling) {
+      coupling->after_fluid_step(solver->time(), dt, solver->particles(), solver->derivatives());
+      coupling->place_shells(solver->time(), solver->particles());
+      excluded =
+          coupling->keep_fluid_out(solver->time(), solver->particles(), solver->options().dp);
+    }
     return dt;
   }
 
@@ -108,7 +117,7 @@ class TempDir {
 // A CSV table with a header; text cells (names) kept apart from numbers.
 struct Table {
   std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;   // NaN where the cell is text
+  std::vector<std::vector<double>> rows;  // NaN where the cell is text
   std::vector<std::vector<std::string>> text;
   int col(const std::string& name) const {
     for (std::size_t i = 0; i < columns.size(); ++i)
