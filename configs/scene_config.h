@@ -257,6 +257,9 @@ struct CouplingConfig {
   // Added-mass stabilisation of the body update (coupling/added_mass.h).
   AddedMassModel added_mass = AddedMassModel::Auto;
   Real added_mass_coefficient = 1.0;
+  // A body lighter than a quarter of the fluid is compensated with its
+  // acceleration lagged over memory * reach / c0 (coupling/added_mass.h).
+  Real added_mass_memory = 1.0;
   // Fluid carried into a body is moved back onto its outline after each
   // step (coupling/fluid_exclusion.h); paper preset: false.
   bool exclude_fluid = true;

@@ -244,6 +244,10 @@ std::vector<SceneOption> build_table() {
   t.push_back(value("coupling.added_mass.coefficient",
                     FLOATSPH_MEMBER(coupling.added_mass_coefficient), kPositive,
                     "multiplies the displaced estimate"));
+  t.push_back(value("coupling.added_mass.memory", FLOATSPH_MEMBER(coupling.added_mass_memory),
+                    kNonNegative,
+                    "lag of the compensated acceleration for bodies lighter than a quarter of "
+                    "the fluid, in units of the body's reach / c0 (0: the last interval's)"));
   t.push_back(value("coupling.exclude_fluid", FLOATSPH_MEMBER(coupling.exclude_fluid), kAny,
                     "move fluid found over dp/4 inside a body back onto its outline after each "
                     "step, its momentum to the body (modern: true, paper: false)"));

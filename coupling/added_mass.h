@@ -18,6 +18,19 @@
 // potential-flow heave and sway added mass; for other shapes it is of the
 // right size, which is all the scheme needs (an overestimate only slows the
 // body's response to a sudden force change over a few intervals).
+//
+// The memory. In a weakly compressible fluid only part of the reaction to
+// the body's acceleration is instantaneous (the solid's acceleration in the
+// Adami wall pressure, which extrapolates over about h); the rest builds up
+// as pressure waves cross the body. For a body much lighter than that
+// reaction, compensating it with the last interval's acceleration is what
+// grows (a 50 kg/m3 circle: a 4 ms oscillation, or a spin-up to 300 rad/s).
+// Such a body (displaced fluid over 4 times its mass) is compensated
+// instead with its acceleration passed through a first-order lag of time
+// constant `memory` = reach / c0, the time sound takes to cross it from its
+// centre: a steady acceleration is compensated as before, a change is
+// compensated as the fluid feels it. Heavier bodies keep the last
+// interval's acceleration, which is exact for an impulsive start.
 #pragma once
 
 #include <vector>

@@ -1,6 +1,5 @@
 #include "coupling/body_coupling_factory.h"
 
-#include <cstdlib>
 #include <map>
 
 #include "configs/config_error.h"
@@ -17,6 +16,11 @@ namespace {
 // Intervals (fluid steps) above which `auto` also stabilises bodies lighter
 // than the fluid.
 constexpr int kAutoLongInterval = 10;
+// Displaced fluid over body mass above which the stabilisation compensates
+// with the lagged acceleration (README, coupling.added_mass: measured stable
+// with the last interval's at 0.25 and 0.5 of the fluid's density, unstable
+// at 0.1 and 0.05).
+constexpr double kLagMassRatio = 4.0;
 }  // namespace
 namespace {
 
@@ -77,8 +81,10 @@ std::unique_ptr<BodyCoupling<Dim>> make_body_coupling(const SceneConfig& s, Flui
       const bool needs =
           f.mass > 2 * d.mass || (f.mass > d.mass && s.coupling.interval_steps > kAutoLongInterval);
       if (s.coupling.added_mass == AddedMassModel::Auto && !needs) f = {};
-      static const double tau = getenv("FSPH_TAU") ? atof(getenv("FSPH_TAU")) : 0.0;
-      f.memory = tau * shells[cs.displaced.size()].reach / o.c0;
+      // A body lighter than a quarter of the fluid: the compensation follows
+      // the fluid's delayed reaction (coupling/added_mass.h, the memory).
+      if (f.mass > kLagMassRatio * d.mass)
+        f.memory = s.coupling.added_mass_memory * shells[cs.displaced.size()].reach / o.c0;
       cs.displaced.push_back(f);
     }
   }

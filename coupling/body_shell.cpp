@@ -10,7 +10,9 @@ namespace floatsph {
 namespace {
 
 // Lattice layout: nodes closer than this to the inside belong to the shell.
-Real lattice_threshold(const ShellPlacement& p) { return 1e-6 * p.dp; }
+Real lattice_threshold(const ShellPlacement& p) {
+  return 1e-6 * p.dp;
+}
 
 }  // namespace
 
@@ -119,8 +121,8 @@ void surface_shell(const Shape& shape, const Vec3& com, const ShellPlacement& p,
   }
 }
 
-void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c,
-                   const Eigen::Quaterniond& R, const ShellPlacement& p, BodyShell& s) {
+void lattice_shell(const Shape& shape, const Vec3& com, const Vec3& c, const Eigen::Quaterniond& R,
+                   const ShellPlacement& p, BodyShell& s) {
   const BoundingBox bb = shape.bounding_box();
   // World bounding box of the rotated shape.
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
@@ -163,7 +165,8 @@ Real deepest_inside(const Shape& shape, Real dp) {
   int half[3];
   for (int d = 0; d < 3; ++d) {
     step[d] = std::max(extent[d] / 64.0, std::min(0.25 * dp, extent[d] / 8.0));
-    half[d] = (shape.is_2d() && d == 1) ? 0 : static_cast<int>(std::ceil(0.5 * extent[d] / step[d]));
+    half[d] =
+        (shape.is_2d() && d == 1) ? 0 : static_cast<int>(std::ceil(0.5 * extent[d] / step[d]));
   }
   Real deepest = 0;
   for (int i = -half[0]; i <= half[0]; ++i)

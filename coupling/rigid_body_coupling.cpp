@@ -5,7 +5,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 
 namespace floatsph {
@@ -218,16 +217,14 @@ void RigidBodyCoupling<Dim>::after_fluid_step(Real t, Real dt, const ParticleSet
       Vec3 moment = accumulated_[b].moment / accumulated_dt_;
       if (!settings_.displaced.empty()) {
         // (m + M) a_new = F + M a_old (coupling/added_mass.h), a_old the
-        // acceleration of the interval just ended.
+        // acceleration of the interval just ended, lagged as the fluid's
+        // reaction sees it for a body with a memory.
         added_[b] = floatsph::added_inertia(settings_.displaced[b], wetted_share(b, ps, d),
                                             settings_.added_mass_coefficient);
         const BodyState& s = start_[b];
         const Mat3 R = s.orientation.toRotationMatrix();
-        static const double kappa = getenv("FSPH_K") ? atof(getenv("FSPH_K")) : 0.0;
-        const Vec3 al = kappa * s.linear_acceleration + (1 - kappa) * lagged_linear_[b];
-        const Vec3 aa = kappa * s.angular_acceleration + (1 - kappa) * lagged_angular_[b];
-        force += added_[b].mass * al;
-        moment += R * added_[b].inertia * R.transpose() * aa;
+        force += added_[b].mass * lagged_linear_[b];
+        moment += R * added_[b].inertia * R.transpose() * lagged_angular_[b];
         engine_->set_added_inertia(b, added_[b].mass, added_[b].principal_moments);
       }
       engine_->set_fluid_wrench(b, force, moment);

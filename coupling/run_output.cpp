@@ -14,8 +14,8 @@ const std::vector<std::string>& RunOutput::body_columns() {
 }
 
 const std::vector<std::string>& RunOutput::mooring_columns() {
-  static const std::vector<std::string> c{"t", "line", "body", "tension", "stretch",
-                                          "fx", "fy",  "fz"};
+  static const std::vector<std::string> c{"t",       "line", "body", "tension",
+                                          "stretch", "fx",   "fy",   "fz"};
   return c;
 }
 

@@ -65,7 +65,8 @@ FluidSetup<Dim> build_fluid(const SceneConfig& s) {
       add_fluid_polygon(ps, lat, poly, o.rho0, to_dim<2>(b.velocity));
     }
   }
-  const int layers = s.domain.tank.layers > 0 ? s.domain.tank.layers : layers_for_support(o.h, o.dp);
+  const int layers =
+      s.domain.tank.layers > 0 ? s.domain.tank.layers : layers_for_support(o.h, o.dp);
   add_tank_walls<Dim>(ps, lat, tank_lo, tank_hi, layers, s.domain.tank.open_top, o.rho0);
   if constexpr (Dim == 2) {
     bool walls = false;

@@ -28,7 +28,6 @@ SchemeOptions<Dim> scheme_options_from(const SceneConfig& scene);
 // Speed of sound c0 of the scene (already resolved from `auto` by the loader).
 Real resolve_sound_speed(const SceneConfig& scene);
 
-
 // Builds fluid and wall particles with hydrostatic densities, and probes.
 // Bodies are added by the body coupling afterwards.
 template <int Dim>

@@ -279,6 +279,40 @@ def check_bounded(row, res):
     return ratio <= 1.25, "KE peak last quarter / third quarter %.2f (limit 1.25)" % ratio
 
 
+def check_rise_energy(row, res):
+    """A buoyant circle's peak kinetic energy (1/2 m v^2 + 1/2 I w^2) is at
+    most what its rise can release: (rho V - m) g (H + R - z0), its centre
+    rising from z0 until it is clear of the surface H. Fluid and body are
+    one closed system, so the body cannot take more than all of it; a
+    partitioned update that feeds energy in (a spin-up, a growing
+    oscillation) breaks it."""
+    s = res["summary"]
+    scene = s.get("scene", row.scene)
+    bodies = scene.get("bodies", [])
+    if len(bodies) != 1 or bodies[0]["shape"].get("type") != "circle":
+        return False, "not one circle"
+    b = bodies[0]
+    rows = body_rows(res["bodies"], b["name"])
+    if not rows or not rows.get("t"):
+        return False, "no bodies.csv rows"
+    R, m = b["shape"]["radius"], b["mass"]
+    rho = scene["fluid"].get("density", 1000.0)
+    g = abs(scene.get("gravity", [0, -G])[-1])
+    top = max(blk["box"]["max"][-1] for blk in scene["fluid"]["blocks"])
+    z0 = b["position"][-1]
+    released = (rho * math.pi * R * R - m) * g * (top + R - z0)
+    inertia = inertia_2d(b["shape"], m)
+    peak, vmax, wmax = 0.0, 0.0, 0.0
+    for i in range(len(rows["t"])):
+        v2 = rows["vx"][i] ** 2 + rows["vz"][i] ** 2
+        w = rows["wy"][i]
+        peak = max(peak, 0.5 * m * v2 + 0.5 * inertia * w * w)
+        vmax, wmax = max(vmax, math.sqrt(v2)), max(wmax, abs(w))
+    return peak <= released, (
+        "body's peak kinetic energy %.3g J/m of the %.3g its rise can release (largest speed "
+        "%.2f m/s, |w| %.1f rad/s)" % (peak, released, vmax, wmax))
+
+
 CHECKS = {
     "hydrostatic": check_hydrostatic,
     "rest": check_rest,
@@ -288,6 +322,7 @@ CHECKS = {
     "overlap": check_overlap,
     "removed": check_removed,
     "bounded": check_bounded,
+    "rise_energy": check_rise_energy,
 }
 
 

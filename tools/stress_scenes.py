@@ -114,7 +114,7 @@ def light_body(ratio, interval, force, preset):
     s["bodies"] = [{"name": "cylinder", "shape": {"type": "circle", "radius": R},
                     "position": [r4(W / 2), r4(zc)], "density": r4(1000 * ratio),
                     "motion": "free"}]
-    return Row(name, 2, preset, s, 240, ("no_leak",),
+    return Row(name, 2, preset, s, 240, ("no_leak", "rise_energy"),
                quick=preset == "modern" and force == "pairwise" and ratio == 0.25 and
                interval in (1, 10),
                map_point=("light_" + force, interval, ratio), info={"ratio": ratio})

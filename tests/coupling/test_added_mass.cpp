@@ -137,3 +137,115 @@ TEST(AddedMass, AutoStabilisesABodyLighterThanTheFluidAtLongIntervals) {
 
 }  // namespace
 }  // namespace floatsph
+
+namespace floatsph {
+namespace {
+
+// The memory (coupling/added_mass.h) on the stress row it was built for:
+// light_pw_rb005_i01 (item 2), a 50 kg/m^3 circle D = 0.12 m (6 dp) two
+// diameters under the surface, pairwise, interval 1, 0.4 s (it leaves the
+// water at about 0.35 s).
+struct Rise {
+  int exit_code = 0;
+  double vmax = 0, wmax = 0;  // m/s, rad/s
+};
+
+Rise light_rise(const char* memory) {
+  test::TempDir tmp;
+  std::string row = kStressRow;
+  const RunResult r = test::run_simulation(
+      row, tmp.path() / "out",
+      {"time.end=0.4", "bodies[0].density=50", "coupling.interval_steps=1",
+       "coupling.force=pairwise", std::string("coupling.added_mass.memory=") + memory});
+  Rise s;
+  s.exit_code = r.exit_code;
+  const test::Table b = test::read_table(tmp.path() / "out" / "bodies.csv");
+  for (std::size_t i = 0; i < b.column("t").size(); ++i) {
+    s.vmax = std::max(s.vmax, std::hypot(b.column("vx")[i], b.column("vz")[i]));
+    s.wmax = std::max(s.wmax, std::abs(b.column("wy")[i]));
+  }
+  std::printf(
+      "[ measured ] 50 kg/m^3 circle, interval 1, memory %s: exit %d, largest speed %.2f "
+      "m/s, largest |w| %.1f rad/s\n",
+      memory, s.exit_code, s.vmax, s.wmax);
+  return s;
+}
+
+TEST(AddedMass, TheMemoryHoldsA50KgCircleAtIntervalOne) {
+  const Rise plain = light_rise("0"), lagged = light_rise("1");
+  // With the last interval's acceleration it spins up (measured 845 rad/s,
+  // its surface at 50 m/s) and reaches 15 m/s.
+  EXPECT_TRUE(plain.exit_code != 0 || plain.wmax > 100 || plain.vmax > 5);
+  ASSERT_EQ(lagged.exit_code, 0);
+  // Potential flow from rest: 8.9 m/s^2; with drag it rises at about 1.1 m/s.
+  EXPECT_LT(lagged.vmax, 1.5);
+  EXPECT_GT(lagged.vmax, 0.8);
+  EXPECT_LT(lagged.wmax, 10);
+}
+
+// An impulsive start. Gravity off, a 100 kg/m^3 circle R = 0.05 m started at
+// 0.5 m/s in a blob of fluid at rest (dp = 0.01 m, c0 = 10 m/s): it shares
+// its momentum with its added mass rho pi R^2 and goes on at
+// V0 m / (m + m_a) = 0.0455 m/s (unbounded fluid). The blob's sound waves
+// buffet it by +-0.07 m/s, so the mean over 0.02-0.09 s is compared.
+const char* kImpulsiveStart = R"(
+dimension: 2
+gravity: [0, 0]
+time: {end: 0.09}
+fluid:
+  dp: 0.01
+  sound_speed: 10
+  blocks:
+    - box: {min: [0.3, 0.3], max: [0.7, 0.7]}
+domain:
+  tank: {min: [0.0, 0.0], max: [1.0, 1.0]}
+output: {particles: false}
+scheme: modern
+coupling: {force: pairwise, interval_steps: 1}
+bodies:
+  - {name: ball, shape: {type: circle, radius: 0.05}, position: [0.45, 0.5],
+     density: 100, velocity: [0.5, 0.0]}
+)";
+
+struct Glide {
+  int exit_code = 0;
+  double mean = 0;   // vx over 0.02-0.09 s, m/s
+  double swing = 0;  // the largest |vx - mean| over the last 0.02 s, m/s
+};
+
+Glide impulsive_start(const std::string& added_mass) {
+  test::TempDir tmp;
+  const RunResult r = test::run_simulation(kImpulsiveStart, tmp.path() / "out",
+                                           {"coupling.added_mass=" + added_mass});
+  Glide g;
+  g.exit_code = r.exit_code;
+  const test::Table b = test::read_table(tmp.path() / "out" / "bodies.csv");
+  int n = 0;
+  for (std::size_t i = 0; i < b.column("t").size(); ++i)
+    if (b.column("t")[i] >= 0.02) g.mean += b.column("vx")[i], ++n;
+  g.mean /= std::max(n, 1);
+  for (std::size_t i = 0; i < b.column("t").size(); ++i)
+    if (b.column("t")[i] >= 0.07) g.swing = std::max(g.swing, std::abs(b.column("vx")[i] - g.mean));
+  std::printf(
+      "[ measured ] 100 kg/m^3 circle started at 0.5 m/s, added mass %s: exit %d, mean vx %.4f "
+      "m/s over 0.02-0.09 s (theory 0.0455), swinging by up to %.3f m/s about it over the "
+      "last 0.02 s\n",
+      added_mass.c_str(), g.exit_code, g.mean, g.swing);
+  return g;
+}
+
+TEST(AddedMass, TheMemoryCarriesALightBodysImpulsiveStart) {
+  const Glide bare = impulsive_start("none");
+  const Glide last = impulsive_start("{model: displaced, memory: 0}");
+  const Glide lagged = impulsive_start("{model: displaced, memory: 1}");
+  // Without a memory the body's velocity swings in a growing oscillation
+  // (to +-1.8 m/s unstabilised, +-0.8 m/s with a_old, by 0.09 s).
+  EXPECT_TRUE(bare.exit_code != 0 || bare.swing > 0.3);
+  EXPECT_TRUE(last.exit_code != 0 || last.swing > 0.3);
+  ASSERT_EQ(lagged.exit_code, 0);
+  EXPECT_NEAR(lagged.mean, 0.0455, 0.012);  // measured 0.0513
+  EXPECT_LT(lagged.swing, 0.1);
+}
+
+}  // namespace
+}  // namespace floatsph
