@@ -114,10 +114,11 @@ TEST(OptionTable, EveryNumberAndSwitchIsReadAndWrittenUnderItsKey) {
   // time 6, fluid density/dp/gamma 3, domain tank.open_top/tank.layers/
   // bounds_margin 3, output.particles 1, scheme 19 (h_over_dp, coefh, 5 of
   // viscosity, delta, neighbor_skin, cfl, xsph 2, shepard_every,
-  // tensile_correction 2, body_tension, shifting 3), coupling 4 (interval_steps,
-  // body_substeps, added_mass.coefficient, exclude_fluid), collisions 1, waves 6
-  // (depth, height, period, ramp, second_order, probe_distance).
-  EXPECT_EQ(checked, 6 + 3 + 3 + 1 + 19 + 4 + 1 + 6);
+  // tensile_correction 2, body_tension, shifting 3), coupling 5 (interval_steps,
+  // body_substeps, added_mass.coefficient, added_mass.memory, exclude_fluid),
+  // collisions 1, waves 6 (depth, height, period, ramp, second_order,
+  // probe_distance).
+  EXPECT_EQ(checked, 6 + 3 + 3 + 1 + 19 + 5 + 1 + 6);
 }
 
 // "[0.5, -1.25]": the list of a 2D point's written components.

@@ -113,7 +113,9 @@ TEST(ReadmeKeys, TheTableIsWalkedWhole) {
   EXPECT_EQ(fluid, 5);
   EXPECT_EQ(domain, 8);  // tank, its min/max/open_top/layers, walls, bounds_margin, outflow
   EXPECT_EQ(output, 2);
-  EXPECT_EQ(coupling, 7);  // interval_steps, force, body_substeps, engine, added_mass 3
+  // interval_steps, force, body_substeps, engine, added_mass 4 (the group,
+  // model, coefficient, memory), exclude_fluid
+  EXPECT_EQ(coupling, 9);
   EXPECT_EQ(collisions, 1);
   EXPECT_EQ(waves, 11);  // paddle, type, hinge, depth, height, period, ramp, second_order, file,
                          // absorption, probe_distance
