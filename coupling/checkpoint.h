@@ -22,7 +22,7 @@ struct CheckpointError : std::runtime_error {
 };
 
 // Bumped whenever the saved state changes layout.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;  // 2: outflow counts, list positions
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;  // 2: outflow counts, list positions; 3: lagged body accelerations
 
 // OUT/checkpoint/state.bin.
 std::filesystem::path checkpoint_file(const std::filesystem::path& out_dir);

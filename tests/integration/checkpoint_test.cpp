@@ -241,7 +241,7 @@ TEST(Checkpoint, RefusesACheckpointOfAnotherSceneOrFormatVersion) {
   write_text(file, bad);
   r = restart(scene, o);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("checkpoint format version 999, this floatsph reads version 2"),
+  EXPECT_NE(r.err.find("checkpoint format version 999, this floatsph reads version 3"),
             std::string::npos)
       << r.err;
   // A damaged (truncated) file.
