@@ -112,6 +112,16 @@ TEST(Checkpoint, RestartIn2DWithLumpedMooringsIsBitIdentical) {
                                  {"bodies.csv", "probes.csv", "moorings.csv"}, 4, 2);
 }
 
+TEST(Checkpoint, RestartOfALightBodyWithItsLaggedAccelerationIsBitIdentical) {
+  // The floating box at 100 kg/m^3 (displaced fluid 10 times its mass):
+  // `auto` stabilises it with the memory (coupling.added_mass.memory), whose
+  // lagged accelerations the checkpoint holds. Checkpoint at t = 0.15 s.
+  std::vector<std::string> light = kMoored2d;
+  light.insert(light.end(), {"--set", "bodies[0].density=100"});
+  check_restart_is_bit_identical("floating_box_2d.yaml", light, "0.15",
+                                 {"bodies.csv", "probes.csv"}, 4, 2);
+}
+
 TEST(Checkpoint, RestartIn3DWithABodyIsBitIdentical) {
   // Checkpoint at t = 0.05 s of 0.08 s; snapshots at 0, 0.04, 0.08 s.
   check_restart_is_bit_identical("floating_box_3d.yaml", kFloating3d, "0.05",
