@@ -44,8 +44,8 @@ struct ExclusionResult {
 Real exclusion_limit(const BodyOutline& o, Real dp);
 
 // Moves the fluid particles of ps that lie deeper than each body's limit
-// back onto its outline (the body it is deepest in first; a particle
-// inside two bodies is moved out of each in turn).
+// back onto its outline (bodies in scene order; a particle inside two
+// bodies is moved out of each in turn).
 template <int Dim>
 ExclusionResult exclude_fluid(ParticleSet<Dim>& ps, const std::vector<ExcludingBody>& bodies);
 
