@@ -42,17 +42,21 @@ if(FLOATSPH_PYTHON3)
   endforeach()
   add_test(NAME WaveAnalysis.Records
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_wave_analysis.py)
-  # tools/radiation_sph.py: the fit on synthetic records, and a coarse forced-heave
-  # SPH run (configs/radiation_box_2d.yaml, dp 0.02) against the BEM's a33 and b33.
+  # tools/radiation_sph.py: the fit on synthetic records, a coarse forced-heave
+  # SPH run (configs/radiation_box_2d.yaml, dp 0.02) and the half-immersed circle
+  # (configs/radiation_circle_2d.yaml, dp 0.0125) against the BEM's a33 and b33.
   add_test(NAME RadiationSPH.Fit
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_radiation_sph.py Fit)
   add_test(NAME RadiationSPH.ForcedHeaveCoarse
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_radiation_sph.py
                    ForcedHeaveCoarse)
+  add_test(NAME RadiationSPH.ForcedHeaveCircle
+           COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_radiation_sph.py
+                   ForcedHeaveCircle)
   # tools/response_sph.py on a synthetic run (a one-step run's scene, known records).
   add_test(NAME ResponseSPH.KnownMotions
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_response_sph.py)
-  set_tests_properties(RadiationSPH.Fit RadiationSPH.ForcedHeaveCoarse ResponseSPH.KnownMotions PROPERTIES ENVIRONMENT
+  set_tests_properties(RadiationSPH.Fit RadiationSPH.ForcedHeaveCoarse RadiationSPH.ForcedHeaveCircle ResponseSPH.KnownMotions PROPERTIES ENVIRONMENT
                        "FLOATSPH_BINARY=$<TARGET_FILE:floatsph>;OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
   # The cylinder-entry scores (same points as delta+-SPH's, the free-fall
   # bound, the difference from delta+-SPH's curve) on made-up trajectories.

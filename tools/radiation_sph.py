@@ -10,11 +10,13 @@ potential theory (tools/radiation.py) for the same section and depth.
 
 analyse: OUT is the run's folder (summary.json, bodies.csv). The body is the
 first prescribed sinusoid in heave; the section is its box (beam B, draft T
-from the still-water level, the top of the first fluid block); the depth h is
+from the still-water level, the top of the first fluid block) or its circle
+centred on that level (B = 2R, T = R); the depth h is
 that level above the tank floor. The hydrodynamic force is the fluid's heave
 force fz plus rho g B z (z from the rest height), its first harmonic fitted
 with a constant (the static buoyancy, reported against rho g B T) over whole
-periods from `ramp + settle` periods to the end.
+periods from `ramp + settle` periods to the end; the BEM is
+tools/radiation.py's for the same rectangle or half circle.
 
 sweep: one run per omega sqrt(B/2g) = xi of the scene (its body and depth),
 with the tank, the damping zones (one wavelength long, 0.3 m from the body's
@@ -53,20 +55,33 @@ def forced_body(scene):
 
 
 def section(scene):
-    """Beam, draft, depth, rest height and still-water level of the forced box."""
+    """Shape, beam, draft, depth, rest height and still-water level of the
+    forced body: a box, or a circle centred on the still-water line (the
+    half-immersed circle the BEM takes; beam 2R, draft R)."""
     _, b = forced_body(scene)
-    if b["shape"]["type"] != "box":
-        raise SystemExit("the forced body must be a box")
-    beam, height = b["shape"]["size"][0], b["shape"]["size"][-1]
+    shape = b["shape"]["type"]
     floor = scene["domain"]["tank"]["min"][-1]
     level = max(blk["box"]["max"][-1] for blk in scene["fluid"]["blocks"] if "box" in blk)
     zc = b["position"][-1]
-    draft = level - (zc - 0.5 * height)
-    return {"beam": beam, "draft": draft, "depth": level - floor, "rest_z": zc, "level": level}
+    if shape == "box":
+        beam, height = b["shape"]["size"][0], b["shape"]["size"][-1]
+        draft = level - (zc - 0.5 * height)
+        area = beam * draft
+    elif shape == "circle":
+        radius = b["shape"]["radius"]
+        if abs(zc - level) > 1e-9 * radius:
+            raise SystemExit("the forced circle must be centred on the still-water line")
+        beam, draft = 2 * radius, radius
+        area = 0.5 * math.pi * radius ** 2
+    else:
+        raise SystemExit("the forced body must be a box or a circle")
+    return {"shape": shape, "beam": beam, "draft": draft, "area": area, "depth": level - floor, "rest_z": zc,
+            "level": level}
 
 
-def bem(beam, draft, depth, omega, rho, g):
-    sol = rb.Solution(rb.rectangle(beam, draft), omega, depth, rho, g)
+def bem(sec, omega, rho, g):
+    hull = rb.rectangle(sec["beam"], sec["draft"]) if sec["shape"] == "box" else rb.half_circle(sec["draft"])
+    sol = rb.Solution(hull, omega, sec["depth"], rho, g)
     return sol.added_mass[1, 1], sol.damping[1, 1]
 
 
@@ -93,7 +108,7 @@ def analyse(out_dir, settle=1.0, with_bem=True):
          "dp": summary["dp"], "particles": summary["particles"]["fluid"],
          "wall_seconds": summary["wall_seconds"], "sim_time": summary["sim_time"],
          "wall_seconds_per_period": summary["wall_seconds"] * period / summary["sim_time"],
-         **fit, "static_buoyancy": rho * g * sec["beam"] * sec["draft"],
+         **fit, "static_buoyancy": rho * g * sec["area"],
          "a33_nd": fit["a33"] / unit_m, "b33_nd": fit["b33"] / (unit_m * omega)}
     r["mean_force_error"] = rf.relative_error(fit["mean_force"], r["static_buoyancy"])
     # The radiated waves at the elevation probes: the damping their energy flux
@@ -108,7 +123,7 @@ def analyse(out_dir, settle=1.0, with_bem=True):
         r["wave_amplitudes"] = amps
         r["b33_from_waves"] = rho * g * cg * (amps[0] ** 2 + amps[1] ** 2) / (omega * fit["heave_amplitude"]) ** 2
     if with_bem:
-        a, b = bem(sec["beam"], sec["draft"], sec["depth"], omega, rho, g)
+        a, b = bem(sec, omega, rho, g)
         r.update({"a33_bem": a, "b33_bem": b, "a33_error": rf.relative_error(fit["a33"], a),
                   "b33_error": rf.relative_error(fit["b33"], b),
                   # the error in b33 as a share of the whole radiation impedance |w^2 a + i w b|
@@ -121,7 +136,7 @@ def print_result(r):
           % (r["out"], r["xi"], r["omega"], r["period"], r["window"][0], r["window"][1],
              r["periods_fitted"], r["dp"]))
     print("  heave amplitude %.4g m, force amplitude %.4g N/m, residual rms %.3g N/m, mean force %.4g N/m "
-          "(rho g B T %.4g, %+.1f %%)" % (r["heave_amplitude"], r["force_amplitude"], r["residual_rms"],
+          "(rho g A %.4g, %+.1f %%)" % (r["heave_amplitude"], r["force_amplitude"], r["residual_rms"],
                                            r["mean_force"], r["static_buoyancy"], 100 * r["mean_force_error"]))
     line = "  a33 = %.4g kg/m (%.3f rho B T), b33 = %.4g kg/m/s (%.3f rho B T omega)" % (
         r["a33"], r["a33_nd"], r["b33"], r["b33_nd"])
@@ -205,7 +220,7 @@ def plot(path, rows, scene_sec, rho, g):
     beam, draft, depth = scene_sec["beam"], scene_sec["draft"], scene_sec["depth"]
     xs = np.linspace(0.4, 1.6, 25)
     om = xs * math.sqrt(2 * g / beam)
-    ab = np.array([bem(beam, draft, depth, w, rho, g) for w in om])
+    ab = np.array([bem(scene_sec, w, rho, g) for w in om])
     unit = rho * beam * draft
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
     ax[0].plot(xs, ab[:, 0] / unit, "k-", label="BEM (tools/radiation.py)")
@@ -219,8 +234,9 @@ def plot(path, rows, scene_sec, rho, g):
         a.set_xlabel(r"$\omega \sqrt{B / 2g}$")
         a.grid(alpha=0.3)
         a.legend(fontsize=8)
-    fig.suptitle("Rectangle B/T = %g, h/T = %g, heave amplitude %g T" % (
-        beam / draft, depth / draft, rows[0]["heave_amplitude"] / draft), fontsize=10)
+    name = "Rectangle B/T = %g" % (beam / draft) if scene_sec["shape"] == "box" else "Half-immersed circle"
+    fig.suptitle("%s, h/T = %g, heave amplitude %g T" % (
+        name, depth / draft, rows[0]["heave_amplitude"] / draft), fontsize=10)
     fig.tight_layout()
     tmp = path + ".tmp.png"
     fig.savefig(tmp, dpi=110)

@@ -1,7 +1,8 @@
 """Heave added mass and damping from a forced-heave run (tools/radiation_sph.py):
-the fit on synthetic records (Fit), and a coarse SPH run of
-configs/radiation_box_2d.yaml against the boundary-element solution
-(ForcedHeaveCoarse; needs the floatsph binary in $FLOATSPH_BINARY)."""
+the fit on synthetic records (Fit), and SPH runs of
+configs/radiation_box_2d.yaml (ForcedHeaveCoarse) and
+configs/radiation_circle_2d.yaml (ForcedHeaveCircle) against the
+boundary-element solution (they need the floatsph binary in $FLOATSPH_BINARY)."""
 import math
 import os
 import sys
@@ -71,8 +72,9 @@ class ForcedHeaveCoarse(unittest.TestCase):
     draft): omega sqrt(B/2g) = 1, BEM a33 = 20.06 kg/m, b33 = 28.45 kg/m/s
     (B/T = 2, h/T = 2.5). Measured at this dp (README, Radiation and response
     in waves: measurements): a33 +17 %, b33 +113 % (2.13 times the BEM: the
-    SPH dissipates near the body what the waves do not carry away), mean
-    force +10 % of rho g B T. The bounds: a33 within 25 %, b33 above the BEM's
+    flow separating at the box's two sharp bottom corners dissipates what the
+    waves do not carry away; the circle below has no corners), mean force
+    +10 % of rho g B T. The bounds: a33 within 25 %, b33 above the BEM's
     (dissipation only adds) and below 3 times it, the mean within 15 %."""
 
     def test_added_mass_and_damping_against_bem(self):
@@ -90,6 +92,32 @@ class ForcedHeaveCoarse(unittest.TestCase):
         self.assertLess(abs(r["a33_error"]), 0.25)
         self.assertGreater(r["b33"], r["b33_bem"])
         self.assertLess(r["b33"], 3.0 * r["b33_bem"])
+
+
+class ForcedHeaveCircle(unittest.TestCase):
+    """configs/radiation_circle_2d.yaml at dp 0.0125 (8 particles per radius):
+    the half-immersed circle of the box's beam and draft, omega sqrt(B/2g) = 1,
+    BEM a33 = 9.48 kg/m, b33 = 69.26 kg/m/s. With no corner to separate at,
+    the damping is the radiation's: measured a33 -3.3 %, b33 +3.2 %, mean
+    force +1.1 % of rho g pi R^2 / 2 (at dp 0.01 over six frequencies, README:
+    b33 +2 to +12 %). The bounds: a33 and b33 within 10 % of the BEM (the
+    issue's target), the mean within 3 %; the box's b33 is twice the BEM."""
+
+    def test_added_mass_and_damping_against_bem(self):
+        binary = runner.find_binary()
+        scene = os.path.join(runner.SOURCE_DIR, "configs", "radiation_circle_2d.yaml")
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "run")
+            rc, _ = runner.run_case(binary, scene, out, ["fluid.dp=0.0125"])
+            self.assertEqual(rc, 0, open(os.path.join(out, "run.log")).read()[-2000:])
+            r = radiation_sph.analyse(out)
+        radiation_sph.print_result(r)
+        self.assertEqual(r["shape"], "circle")
+        self.assertAlmostEqual(r["heave_amplitude"], 0.01, delta=1e-4)
+        self.assertEqual(r["periods_fitted"], 5)
+        self.assertLess(abs(r["mean_force_error"]), 0.03)
+        self.assertLess(abs(r["a33_error"]), 0.10)
+        self.assertLess(abs(r["b33_error"]), 0.10)
 
 
 if __name__ == "__main__":
