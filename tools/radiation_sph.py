@@ -14,7 +14,8 @@ from the still-water level, the top of the first fluid block) or its circle
 centred on that level (B = 2R, T = R); the depth h is
 that level above the tank floor. The hydrodynamic force is the fluid's heave
 force fz plus rho g B z (z from the rest height), its first harmonic fitted
-with a constant (the static buoyancy, reported against rho g B T) over whole
+with a constant (the static buoyancy, reported against rho g A, A the
+immersed area) over whole
 periods from `ramp + settle` periods to the end; the BEM is
 tools/radiation.py's for the same rectangle or half circle.
 
