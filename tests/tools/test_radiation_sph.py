@@ -67,6 +67,18 @@ class Fit(unittest.TestCase):
         self.assertGreater(r["residual_rms"], 2.5)  # the noise and the second harmonic are left
 
 
+def run_forced_heave(test, scene_name, dp):
+    """Runs configs/SCENE_NAME at dp in a temporary folder; its analysis."""
+    scene = os.path.join(runner.SOURCE_DIR, "configs", scene_name)
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "run")
+        rc, _ = runner.run_case(runner.find_binary(), scene, out, ["fluid.dp=%g" % dp])
+        test.assertEqual(rc, 0, open(os.path.join(out, "run.log")).read()[-2000:])
+        r = radiation_sph.analyse(out)
+    radiation_sph.print_result(r)
+    return r
+
+
 class ForcedHeaveCoarse(unittest.TestCase):
     """configs/radiation_box_2d.yaml at dp 0.02 (10 particles per beam, 5 per
     draft): omega sqrt(B/2g) = 1, BEM a33 = 20.06 kg/m, b33 = 28.45 kg/m/s
@@ -78,14 +90,7 @@ class ForcedHeaveCoarse(unittest.TestCase):
     (dissipation only adds) and below 3 times it, the mean within 15 %."""
 
     def test_added_mass_and_damping_against_bem(self):
-        binary = runner.find_binary()
-        scene = os.path.join(runner.SOURCE_DIR, "configs", "radiation_box_2d.yaml")
-        with tempfile.TemporaryDirectory() as tmp:
-            out = os.path.join(tmp, "run")
-            rc, _ = runner.run_case(binary, scene, out, ["fluid.dp=0.02"])
-            self.assertEqual(rc, 0, open(os.path.join(out, "run.log")).read()[-2000:])
-            r = radiation_sph.analyse(out)
-        radiation_sph.print_result(r)
+        r = run_forced_heave(self, "radiation_box_2d.yaml", 0.02)
         self.assertAlmostEqual(r["heave_amplitude"], 0.01, delta=1e-4)
         self.assertEqual(r["periods_fitted"], 5)
         self.assertLess(abs(r["mean_force_error"]), 0.15)
@@ -104,14 +109,7 @@ class ForcedHeaveCircle(unittest.TestCase):
     issue's target), the mean within 3 %; the box's b33 is twice the BEM."""
 
     def test_added_mass_and_damping_against_bem(self):
-        binary = runner.find_binary()
-        scene = os.path.join(runner.SOURCE_DIR, "configs", "radiation_circle_2d.yaml")
-        with tempfile.TemporaryDirectory() as tmp:
-            out = os.path.join(tmp, "run")
-            rc, _ = runner.run_case(binary, scene, out, ["fluid.dp=0.0125"])
-            self.assertEqual(rc, 0, open(os.path.join(out, "run.log")).read()[-2000:])
-            r = radiation_sph.analyse(out)
-        radiation_sph.print_result(r)
+        r = run_forced_heave(self, "radiation_circle_2d.yaml", 0.0125)
         self.assertEqual(r["shape"], "circle")
         self.assertAlmostEqual(r["heave_amplitude"], 0.01, delta=1e-4)
         self.assertEqual(r["periods_fitted"], 5)
