@@ -11,12 +11,11 @@ potential theory (tools/radiation.py) for the same section and depth.
 analyse: OUT is the run's folder (summary.json, bodies.csv). The body is the
 first prescribed sinusoid in heave; the section is its box (beam B, draft T
 from the still-water level, the top of the first fluid block) or its circle
-centred on that level (B = 2R, T = R); the depth h is
-that level above the tank floor. The hydrodynamic force is the fluid's heave
-force fz plus rho g B z (z from the rest height), its first harmonic fitted
-with a constant (the static buoyancy, reported against rho g A, A the
-immersed area) over whole
-periods from `ramp + settle` periods to the end; the BEM is
+centred on that level (B = 2R, T = R); the depth h is that level above the
+tank floor. The hydrodynamic force is the fluid's heave force fz plus
+rho g B z (z from the rest height), its first harmonic fitted with a constant
+(the static buoyancy, reported against rho g A, A the immersed area) over
+whole periods from `ramp + settle` periods to the end; the BEM is
 tools/radiation.py's for the same rectangle or half circle.
 
 sweep: one run per omega sqrt(B/2g) = xi of the scene (its body and depth),
