@@ -5,10 +5,13 @@ section, the decay along the flume per wavelength, and the incident and
 reflected waves from a pair of probes (Goda & Suzuki 1976).
 
     /usr/bin/python3 tools/wave_analysis.py OUT --window T0 T1 [--pair A B]
-        [--early E0 E1] [--json FILE]
+        [--early E0 E1] [--every N] [--json FILE]
 
 OUT is the run's output folder (probes.csv, summary.json). Probes are the
-scene's elevation probes; x is taken from the resolved scene.
+scene's elevation probes; x is taken from the resolved scene. --every N
+splits the window into successive windows of N wave periods and reports
+each (a long run's wave height over time): per probe its height against the
+target and against its own first window, and the largest change.
 """
 import argparse
 import csv
@@ -74,6 +77,49 @@ def analyse(out_dir, t0, t1, pair=None, early=None):
     return result
 
 
+def over_windows(out_dir, t0, t1, every, pair=None):
+    """analyse() over successive windows of `every` wave periods in [t0, t1]."""
+    summary = json.load(open(os.path.join(out_dir, "summary.json")))
+    period = (summary.get("waves") or {}).get("period")
+    if not period:
+        raise SystemExit("summary.json has no design wave (waves.period)")
+    span = every * period
+    count = int(math.floor((t1 - t0) / span + 1e-9))
+    if count < 1:
+        raise SystemExit("--every %g: the window holds less than %g periods" % (every, every))
+    rows = [analyse(out_dir, t0 + i * span, t0 + (i + 1) * span, pair) for i in range(count)]
+    names = [p["name"] for p in rows[0]["probes"]]
+    change = {}
+    for j, name in enumerate(names):
+        first = rows[0]["probes"][j]["first_harmonic_height"]
+        hs = [r["probes"][j]["first_harmonic_height"] for r in rows]
+        change[name] = {"largest_change_from_first": max(abs(h / first - 1) for h in hs),
+                        "range_over_mean": (max(hs) - min(hs)) / (sum(hs) / len(hs))}
+    return {"every_periods": every, "windows": rows, "change": change}
+
+
+def print_windows(w):
+    rows = w["windows"]
+    names = [p["name"] for p in rows[0]["probes"]]
+    print("window (s)     " + "".join("%22s" % n for n in names) +
+          ("   incident H  Kr" if "separation" in rows[0] else ""))
+    for r in rows:
+        line = "%6.2f-%6.2f " % tuple(r["window"])
+        for j, p in enumerate(r["probes"]):
+            first = rows[0]["probes"][j]["first_harmonic_height"]
+            line += "  %.4g (%+5.1f %%, %+5.1f %%)" % (
+                p["first_harmonic_height"], 100 * (p["ratio_to_target"] - 1),
+                100 * (p["first_harmonic_height"] / first - 1))
+        if "separation" in r:
+            line += "   %.4g  %.3f" % (r["separation"]["incident_height"],
+                                      r["separation"]["reflection_coefficient"])
+        print(line)
+    print("(each probe: H1, against the target, against its first window)")
+    for n, c in w["change"].items():
+        print("  %s: largest change from the first window %.1f %%, range %.1f %% of the mean" % (
+            n, 100 * c["largest_change_from_first"], 100 * c["range_over_mean"]))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out")
@@ -82,8 +128,17 @@ def main():
     ap.add_argument("--early", nargs=2, type=float, metavar=("E0", "E1"),
                     help="with --pair: a window before any wave came back; the paddle's own "
                          "reflection coefficient from it and --window (after one came back)")
+    ap.add_argument("--every", type=float, metavar="N",
+                    help="successive windows of N wave periods over --window, one line each")
     ap.add_argument("--json", help="also write the result to this file")
     args = ap.parse_args()
+    if args.every:
+        w = over_windows(args.out, args.window[0], args.window[1], args.every, args.pair)
+        print_windows(w)
+        if args.json:
+            with open(args.json, "w") as f:
+                json.dump(w, f, indent=1)
+        return
     r = analyse(args.out, args.window[0], args.window[1], args.pair, args.early)
     print(f"target H = {r['target_height']:.4g} m, L = {r['wavelength']:.4g} m, kh = {r['kh']:.3f}, "
           f"window {r['window'][0]:g}-{r['window'][1]:g} s")

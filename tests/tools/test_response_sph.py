@@ -3,7 +3,9 @@ resolved scene of configs/wave_response_box_2d.yaml (from a one-step floatsph
 run; needs the binary in $FLOATSPH_BINARY) with bodies.csv and probes.csv
 replaced by records of known heave, roll, sway, drift and incident and
 reflected waves; the motions per incident amplitude, the drift and the
-linear-theory values it compares with must come back."""
+linear-theory values it compares with must come back; with an empty flume's
+record beside it, the motions per the wave at the body's x; and a long
+record's motions and mooring tensions window by window."""
 import csv
 import math
 import os
@@ -22,14 +24,25 @@ COLUMNS = ["t", "body", "x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz",
            "fy", "fz", "mx", "my", "mz"]
 
 
+def one_step_run(out):
+    """The resolved scene of wave_response_box_2d.yaml in out (summary.json)."""
+    scene = os.path.join(runner.SOURCE_DIR, "configs", "wave_response_box_2d.yaml")
+    rc, _ = runner.run_case(runner.find_binary(), scene, out, ["time.max_steps=1"])
+    return rc
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        wr = csv.writer(f)
+        wr.writerow(header)
+        wr.writerows(rows)
+
+
 class ResponseAnalysis(unittest.TestCase):
     def test_known_motions_come_back(self):
-        binary = runner.find_binary()
-        scene = os.path.join(runner.SOURCE_DIR, "configs", "wave_response_box_2d.yaml")
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "run")
-            rc, _ = runner.run_case(binary, scene, out, ["time.max_steps=1"])
-            self.assertEqual(rc, 0)
+            self.assertEqual(one_step_run(out), 0)
             summary = runner.read_summary(out)
             w = summary["waves"]
             period, k = w["period"], w["wavenumber"]
@@ -53,6 +66,21 @@ class ResponseAnalysis(unittest.TestCase):
                 wr.writerow(["t", "eta_a", "eta_b"])
                 wr.writerows(zip(t, eta(xa), eta(xb)))
             r = response_sph.analyse(out, periods=5)
+            # The empty flume: incident 0.0098 at the pair, 0.0093 at the body's x.
+            empty = os.path.join(tmp, "empty")
+            os.mkdir(empty)
+            a_e, a_b = 0.0098, 0.0093
+            write_csv(os.path.join(empty, "probes.csv"), ["t", "eta_a", "eta_b", "eta_at_body"],
+                      zip(t, 0.25 + a_e * np.cos(om * t - k * xa), 0.25 + a_e * np.cos(om * t - k * xb),
+                          0.25 + a_b * np.cos(om * t - k * x0 + 0.3)))
+            re = response_sph.analyse(out, periods=5, empty_dir=empty)
+        self.assertAlmostEqual(re["empty_incident_amplitude"], a_e, delta=1e-9)
+        self.assertAlmostEqual(re["amplitude_at_body"], a_b, delta=1e-9)
+        self.assertAlmostEqual(re["body_over_incident"], a_b / a_e, delta=1e-9)
+        self.assertAlmostEqual(re["heave_rao_body"], heave / a_b, delta=1e-6)
+        self.assertAlmostEqual(re["roll_rao_body"], roll / a_b, delta=1e-6)
+        self.assertAlmostEqual(re["sway_rao_body"], sway / a_b, delta=1e-6)
+        self.assertAlmostEqual(re["heave_error_body"], heave / a_b / re["heave_rao_bem"] - 1, delta=1e-6)
         self.assertAlmostEqual(r["incident_amplitude"], a_i, delta=1e-9)
         self.assertAlmostEqual(r["reflected_amplitude"], a_r, delta=1e-9)
         self.assertAlmostEqual(r["heave_rao"], heave / a_i, delta=1e-6)
@@ -69,6 +97,41 @@ class ResponseAnalysis(unittest.TestCase):
         self.assertAlmostEqual(r["heave_rao_bem"], abs(xi[1]), delta=1e-9)
         self.assertAlmostEqual(r["roll_rao_bem"], abs(xi[2]), delta=1e-9)
         self.assertAlmostEqual(r["drift_force_bem"], s.drift_force(xi, a_i), delta=1e-12)
+
+    def test_windows_of_a_long_record(self):
+        # 30 periods: heave 10 mm, then 11 mm from the third window on; a line whose tension
+        # is 2 + 0.3 cos(w t) N throughout.
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "run")
+            self.assertEqual(one_step_run(out), 0)
+            w = runner.read_summary(out)["waves"]
+            period = w["period"]
+            om = 2 * math.pi / period
+            arrival = w["ramp"] + (2.614 - w["paddle_face_x"]) / w["group_speed"]
+            start = math.ceil(arrival / period) * period
+            t = np.arange(0.0, 30 * period + 1e-9, period / 50)
+            change = start + 10 * period
+            heave = np.where(t > change + 1e-3 * period, 0.011, 0.010)
+            rows = [[ti, "box", 2.614 + 0.004 * np.cos(om * ti), 0, 0.215 + hv * np.sin(om * ti), 1, 0, 0, 0]
+                    + [0] * 12 for ti, hv in zip(t, heave)]
+            write_csv(os.path.join(out, "bodies.csv"), COLUMNS, rows)
+            write_csv(os.path.join(out, "moorings.csv"), ["t", "line", "body", "tension", "stretch", "fx", "fy", "fz"],
+                      [[ti, "chain", "box", 2 + 0.3 * np.cos(om * ti), 0, 0, 0, 0] for ti in t])
+            r = response_sph.windows(out, every=5)
+        first = r["windows"][0]["window"][0]
+        self.assertAlmostEqual(first, start, delta=1e-9)
+        self.assertGreaterEqual(first, arrival)
+        self.assertEqual(len(r["windows"]), int((30 * period - start) / (5 * period) + 1e-9))
+        for win in r["windows"]:
+            expected = 0.011 if win["window"][0] >= change - 1e-9 else 0.010
+            self.assertAlmostEqual(win["heave"], expected, delta=1e-9)
+            self.assertAlmostEqual(win["sway"], 0.004, delta=1e-9)
+            self.assertAlmostEqual(win["roll_deg"], 0.0, delta=1e-9)
+            self.assertAlmostEqual(win["lines"]["chain"]["mean"], 2.0, delta=1e-9)
+            self.assertAlmostEqual(win["lines"]["chain"]["amplitude"], 0.3, delta=1e-9)
+            self.assertAlmostEqual(win["lines"]["chain"]["largest"], 2.3, delta=1e-9)
+        self.assertAlmostEqual(r["largest_change_from_first"]["heave"], 0.1, delta=1e-9)
+        self.assertAlmostEqual(r["largest_change_from_first"]["chain_mean"], 0.0, delta=1e-9)
 
 
 if __name__ == "__main__":
