@@ -12,14 +12,15 @@
 # has each line's fairlead tension and its force on the box at every probe
 # row; probes 0.5 L and 0.75 L from the paddle (incident and reflected
 # waves), one at the box's x is not set (the box is there).
-# dp = 0.02: 5 particles per draft, 65 per wavelength; 60 s of waves.
+# dp = 0.025: 4 particles per draft, 52 per wavelength, 10 per depth; 60 s
+# of waves.
 name: moored_box_waves_2d
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 60.0, output_interval: 60.0, probe_interval: 0.02}
 fluid:
   density: 1000
-  dp: 0.02
+  dp: 0.025
   sound_speed: 15.7        # 10 sqrt(g h)
   blocks:
     - box: {min: [0.125, 0.0], max: [4.921, 0.25]}   # from the paddle's face

@@ -1,5 +1,7 @@
 #include "configs/scene_warnings.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "configs/scene_resolve.h"
@@ -39,6 +41,25 @@ std::vector<std::string> scene_warnings(const SceneConfig& s, const SourceMap& s
                   " m/s, a wedge's spray root counted): below 10 times, the density varies by "
                   "more than about 1 % and the forces depend on c0; auto gives " +
                   num(derive_sound_speed(s)) + " m/s");
+  }
+  if (s.waves.enabled) {
+    // The fluid lattice fills a box with nodes floor + (i + 1/2) dp up to its
+    // top (sph/lattice.cpp): the water stands a whole number of dp deep,
+    // which is not waves.depth unless the top is a whole number of dp up.
+    const Real dp = s.fluid.dp, floor = s.domain.tank.min[2];
+    Real filled = -1;
+    for (const FluidBlock& b : s.fluid.blocks) {
+      if (b.kind != FluidBlockKind::Box) continue;
+      const Real layers = std::floor((b.max[2] - floor) / dp - 0.5 + 1e-9) + 1;
+      filled = std::max(filled, layers * dp);
+    }
+    if (filled > 0 && std::abs(filled - s.waves.depth) > 0.01 * dp) {
+      out.push_back(where(source, "waves.depth") + num(s.waves.depth) +
+                    " m, but the fluid stands " + num(filled) + " m deep (" +
+                    num(std::round(filled / dp)) + " layers of dp = " + num(dp) +
+                    " m): the paddle's stroke and the wave analyses take waves.depth; make the "
+                    "depth a whole number of dp");
+    }
   }
   return out;
 }

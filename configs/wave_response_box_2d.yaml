@@ -14,14 +14,16 @@
 # Goda & Suzuki). `tools/response_sph.py sweep` runs other periods with
 # --set (flume, probes and timing scale with the wavelength) and compares the
 # heave and roll amplitudes per wave amplitude with linear theory.
-# dp = 0.02: 10 particles per beam, 5 per draft, 83 per wavelength here.
+# dp = 0.025: 8 particles per beam, 4 per draft, 66 per wavelength here, 10
+# per depth (the depth must be a whole number of dp: at dp 0.02 the lattice
+# would fill 13 layers, 0.26 m).
 name: wave_response_box_2d
 dimension: 2
 gravity: [0, -9.81]
 time: {end: 13.2, output_interval: 13.2, probe_interval: 0.024}
 fluid:
   density: 1000
-  dp: 0.02
+  dp: 0.025
   sound_speed: 15.7        # 10 sqrt(g h)
   blocks:
     - box: {min: [0.125, 0.0], max: [4.724, 0.25]}   # from the paddle's face

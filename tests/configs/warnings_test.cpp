@@ -37,5 +37,22 @@ TEST(Warnings, SoundSpeedBelowTenTimesTheDrivenFlow) {
   EXPECT_TRUE(load_scene_from_string(text).warnings.empty());  // auto
 }
 
+TEST(Warnings, WaveDepthNotAWholeNumberOfDp) {
+  // configs/wave_response_box_2d.yaml: 0.25 m of water is 12.5 layers of
+  // dp 0.02; the lattice fills 13 (0.26 m), and the paddle's theory and the
+  // analyses would take 0.25 m.
+  const std::string path = std::string(FLOATSPH_SOURCE_DIR) + "/configs/wave_response_box_2d.yaml";
+  const SceneConfig s = load_scene(path, {"fluid.dp=0.02"});
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("wave_response_box_2d.yaml:"), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("waves.depth: 0.25 m, but the fluid stands 0.26 m deep (13 layers "
+                               "of dp = 0.02 m)"),
+            std::string::npos)
+      << s.warnings[0];
+  // 10 and 20 layers: none.
+  EXPECT_TRUE(load_scene(path, {"fluid.dp=0.025"}).warnings.empty());
+  EXPECT_TRUE(load_scene(path, {"fluid.dp=0.0125"}).warnings.empty());
+}
+
 }  // namespace
 }  // namespace floatsph::test
