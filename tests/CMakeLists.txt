@@ -53,10 +53,16 @@ if(FLOATSPH_PYTHON3)
   add_test(NAME RadiationSPH.ForcedHeaveCircle
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_radiation_sph.py
                    ForcedHeaveCircle)
-  # tools/response_sph.py on a synthetic run (a one-step run's scene, known records).
+  # tools/response_sph.py on a synthetic run (a one-step run's scene, known
+  # records), and the box in waves (configs/wave_response_box_2d.yaml, dp
+  # 0.025, T = 1.5 s) with its empty flume against linear theory.
   add_test(NAME ResponseSPH.KnownMotions
-           COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_response_sph.py)
-  set_tests_properties(RadiationSPH.Fit RadiationSPH.ForcedHeaveCoarse RadiationSPH.ForcedHeaveCircle ResponseSPH.KnownMotions PROPERTIES ENVIRONMENT
+           COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_response_sph.py
+                   ResponseAnalysis)
+  add_test(NAME ResponseSPH.InWavesCoarse
+           COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_response_sph.py
+                   InWavesCoarse)
+  set_tests_properties(RadiationSPH.Fit RadiationSPH.ForcedHeaveCoarse RadiationSPH.ForcedHeaveCircle ResponseSPH.KnownMotions ResponseSPH.InWavesCoarse PROPERTIES ENVIRONMENT
                        "FLOATSPH_BINARY=$<TARGET_FILE:floatsph>;OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
   # The cylinder-entry scores (same points as delta+-SPH's, the free-fall
   # bound, the difference from delta+-SPH's curve) on made-up trajectories.

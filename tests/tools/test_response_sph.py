@@ -134,5 +134,38 @@ class ResponseAnalysis(unittest.TestCase):
         self.assertAlmostEqual(r["largest_change_from_first"]["chain_mean"], 0.0, delta=1e-9)
 
 
+class InWavesCoarse(unittest.TestCase):
+    """configs/wave_response_box_2d.yaml at dp 0.025 (8 particles per beam, 4
+    per draft) in waves of T = 1.5 s (kh 0.72, away from the heave resonance
+    near 0.85 s and the roll resonance near 1.2 s), 11 periods, the last 5
+    fitted, and the same flume without the body for the wave at its x.
+    Linear theory there: heave/A 1.136, sway/A 1.488. Measured: heave -6.4 %,
+    sway -0.8 %, the wave at the body 0.985 of the pair's incident wave
+    (about 120 CPU seconds; README, Radiation and response in waves:
+    measurements, the sweep over 14 periods). The bounds: heave and sway per the wave at the body within 10 % of linear
+    theory (the issue's target away from resonance), the wave at the body
+    within 10 % of the incident wave at the probe pair."""
+
+    def test_heave_and_sway_against_linear_theory(self):
+        binary = runner.find_binary()
+        scene = os.path.join(runner.SOURCE_DIR, "configs", "wave_response_box_2d.yaml")
+        with tempfile.TemporaryDirectory() as tmp:
+            resolved = response_sph.read_scene(binary, scene, [], tmp)
+            sets, info = response_sph.period_sets(resolved, 1.5)
+            out, empty = os.path.join(tmp, "run"), os.path.join(tmp, "empty")
+            for folder, s in ((out, sets), (empty, info["empty_sets"])):
+                rc, _ = runner.run_case(binary, scene, folder, s)
+                if rc != 0:
+                    with open(os.path.join(folder, "run.log")) as f:
+                        self.fail("floatsph exited %d: %s" % (rc, f.read()[-2000:]))
+            r = response_sph.analyse(out, 5, empty)
+        response_sph.print_result(r)
+        self.assertAlmostEqual(r["window"][1] - r["window"][0], 5 * 1.5, delta=1e-6)
+        self.assertGreater(r["window"][0], r["waves_arrive"])
+        self.assertLess(abs(r["body_over_incident"] - 1), 0.10)
+        self.assertLess(abs(r["heave_error_body"]), 0.10)
+        self.assertLess(abs(r["sway_error_body"]), 0.10)
+
+
 if __name__ == "__main__":
     unittest.main()
