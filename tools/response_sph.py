@@ -6,6 +6,7 @@ and sway spring), and its mean sway drift against Maruo's drift force.
 
   /usr/bin/python3 tools/response_sph.py analyse OUT [--periods 5] [--empty DIR] [--json FILE]
   /usr/bin/python3 tools/response_sph.py windows OUT [--every 5] [--body NAME] [--json FILE]
+      [--plot FILE.png]
   /usr/bin/python3 tools/response_sph.py sweep --periods-list 0.7,0.8,... --work DIR
       [--scene configs/wave_response_box_2d.yaml] [--dp D] [--set KEY=VALUE ...]
       [--binary build/floatsph] [--threads 1] [--empty] [--reuse] [--csv FILE] [--plot FILE.png]
@@ -28,8 +29,9 @@ from the first whole period after the waves reach the body to the end: per
 window the body's heave, roll and sway amplitudes (first harmonics) and mean
 sway offset, and each mooring line's (moorings.csv) mean tension and tension
 amplitude (first harmonic) and largest tension; then each quantity's
-largest change from the first window. For a moored body in waves over many
-periods (configs/moored_box_waves_2d.yaml).
+largest change from the first window; --plot draws the body's sway and heave
+and the line tensions over the whole run. For a moored body in waves over
+many periods (configs/moored_box_waves_2d.yaml).
 
 sweep: one run per wave period: the paddle's period and ramp (2 periods),
 the body 1.5 wavelengths from the paddle's face, the probes 0.5 and 0.75
@@ -233,6 +235,37 @@ def windows(out_dir, every=5, body=None):
             "waves_arrive": arrival, "windows": rows, "largest_change_from_first": change}
 
 
+def plot_record(path, out_dir, body=None):
+    """The body's sway and heave (from rest) and each mooring line's tension over the run."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    scene = runner.read_summary(out_dir)["scene"]
+    if body is None:
+        body = free_body(scene)[1]["name"]
+    spec = next(b for b in scene["bodies"] if b["name"] == body)
+    rec = runner.read_bodies(out_dir)[body]
+    lines = read_moorings(out_dir)
+    fig, ax = plt.subplots(2 if lines else 1, 1, figsize=(9, 5.5 if lines else 3), sharex=True,
+                           squeeze=False)
+    ax = ax[:, 0]
+    ax[0].plot(rec["t"], 1e3 * (rec["x"] - spec["position"][0]), lw=0.6, label="sway (mm)")
+    ax[0].plot(rec["t"], 1e3 * (rec["z"] - spec["position"][-1]), lw=0.6, label="heave (mm)")
+    ax[0].set_ylabel("%s from rest (mm)" % body)
+    for name, ln in lines.items():
+        ax[1].plot(ln["t"], ln["tension"], lw=0.6, label=name)
+    if lines:
+        ax[1].set_ylabel("tension (N, per m in 2D)")
+    ax[-1].set_xlabel("t (s)")
+    for a in ax:
+        a.grid(alpha=0.3)
+        a.legend(fontsize=8, loc="upper left")
+    fig.tight_layout()
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=90)
+    os.replace(tmp, path)
+
+
 def print_windows(w):
     print("%s: body %s, T = %g s, windows of %g periods from %.2f s (waves at the body from %.2f s)"
           % (w["out"], w["body"], w["period"], w["every_periods"], w["windows"][0]["window"][0],
@@ -400,6 +433,7 @@ def main(argv=None):
     wn.add_argument("--every", type=float, default=5, help="wave periods per window")
     wn.add_argument("--body", help="the body (default: the scene's first free box)")
     wn.add_argument("--json")
+    wn.add_argument("--plot", help="PNG of the body's sway and heave and the line tensions over the run")
     sw = sub.add_parser("sweep")
     sw.add_argument("--periods-list", required=True, help="wave periods 'T1,T2,...' (s)")
     sw.add_argument("--work", required=True)
@@ -428,6 +462,8 @@ def main(argv=None):
     if a.cmd == "windows":
         w = windows(a.out, a.every, a.body)
         print_windows(w)
+        if a.plot:
+            plot_record(a.plot, a.out, a.body)
         if a.json:
             with open(a.json, "w") as f:
                 json.dump(w, f, indent=1)
