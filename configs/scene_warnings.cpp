@@ -42,23 +42,29 @@ std::vector<std::string> scene_warnings(const SceneConfig& s, const SourceMap& s
                   "more than about 1 % and the forces depend on c0; auto gives " +
                   num(derive_sound_speed(s)) + " m/s");
   }
-  if (s.waves.enabled) {
+  if (s.waves.enabled || !s.damping_zones.empty()) {
     // The fluid lattice fills a box with nodes floor + (i + 1/2) dp up to its
-    // top (sph/lattice.cpp): the water stands a whole number of dp deep,
-    // which is not waves.depth unless the top is a whole number of dp up.
+    // top (sph/lattice.cpp): the water stands a whole number of dp deep. A
+    // wave scene's theory (waves.depth) and the wave and radiation analyses
+    // (the highest block top) take the depth as given.
     const Real dp = s.fluid.dp, floor = s.domain.tank.min[2];
-    Real filled = -1;
+    Real filled = -1, top = -1;
     for (const FluidBlock& b : s.fluid.blocks) {
       if (b.kind != FluidBlockKind::Box) continue;
       const Real layers = std::floor((b.max[2] - floor) / dp - 0.5 + 1e-9) + 1;
       filled = std::max(filled, layers * dp);
+      top = std::max(top, b.max[2] - floor);
     }
-    if (filled > 0 && std::abs(filled - s.waves.depth) > 0.01 * dp) {
-      out.push_back(where(source, "waves.depth") + num(s.waves.depth) +
-                    " m, but the fluid stands " + num(filled) + " m deep (" +
-                    num(std::round(filled / dp)) + " layers of dp = " + num(dp) +
-                    " m): the paddle's stroke and the wave analyses take waves.depth; make the "
-                    "depth a whole number of dp");
+    const Real given = s.waves.enabled ? s.waves.depth : top;
+    if (filled > 0 && std::abs(filled - given) > 0.01 * dp) {
+      const std::string key = s.waves.enabled ? "waves.depth" : "fluid.blocks";
+      out.push_back(where(source, key) + (s.waves.enabled ? "" : "the highest top, ") +
+                    num(given) + " m above the floor, but the fluid stands " + num(filled) +
+                    " m deep (" + num(std::round(filled / dp)) + " layers of dp = " + num(dp) +
+                    " m): " +
+                    (s.waves.enabled ? "the paddle's stroke and the wave analyses take waves.depth"
+                                     : "the wave and radiation analyses take the block's top") +
+                    "; make the depth a whole number of dp");
     }
   }
   return out;

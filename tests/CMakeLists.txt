@@ -43,7 +43,7 @@ if(FLOATSPH_PYTHON3)
   add_test(NAME WaveAnalysis.Records
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_wave_analysis.py)
   # tools/radiation_sph.py: the fit on synthetic records, a coarse forced-heave
-  # SPH run (configs/radiation_box_2d.yaml, dp 0.02) and the half-immersed circle
+  # SPH run (configs/radiation_box_2d.yaml, dp 0.025) and the half-immersed circle
   # (configs/radiation_circle_2d.yaml, dp 0.0125) against the BEM's a33 and b33.
   add_test(NAME RadiationSPH.Fit
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_radiation_sph.py Fit)

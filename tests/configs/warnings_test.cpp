@@ -45,13 +45,23 @@ TEST(Warnings, WaveDepthNotAWholeNumberOfDp) {
   const SceneConfig s = load_scene(path, {"fluid.dp=0.02"});
   ASSERT_EQ(s.warnings.size(), 1u);
   EXPECT_NE(s.warnings[0].find("wave_response_box_2d.yaml:"), std::string::npos) << s.warnings[0];
-  EXPECT_NE(s.warnings[0].find("waves.depth: 0.25 m, but the fluid stands 0.26 m deep (13 layers "
-                               "of dp = 0.02 m)"),
+  EXPECT_NE(s.warnings[0].find("waves.depth: 0.25 m above the floor, but the fluid stands 0.26 m "
+                               "deep (13 layers of dp = 0.02 m)"),
             std::string::npos)
       << s.warnings[0];
   // 10 and 20 layers: none.
   EXPECT_TRUE(load_scene(path, {"fluid.dp=0.025"}).warnings.empty());
   EXPECT_TRUE(load_scene(path, {"fluid.dp=0.0125"}).warnings.empty());
+  // A radiation scene (damping zones, no waves section): the block's top.
+  const std::string radiation = std::string(FLOATSPH_SOURCE_DIR) + "/configs/radiation_box_2d.yaml";
+  const SceneConfig r = load_scene(radiation, {"fluid.dp=0.02"});
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("fluid.blocks: the highest top, 0.25 m above the floor, but the "
+                               "fluid stands 0.26 m deep"),
+            std::string::npos)
+      << r.warnings[0];
+  EXPECT_TRUE(load_scene(radiation).warnings.empty());
+  EXPECT_TRUE(load_scene(radiation, {"fluid.dp=0.025"}).warnings.empty());
 }
 
 }  // namespace

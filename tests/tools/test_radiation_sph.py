@@ -1,6 +1,6 @@
 """Heave added mass and damping from a forced-heave run (tools/radiation_sph.py):
 the fit on synthetic records (Fit), and SPH runs of
-configs/radiation_box_2d.yaml (ForcedHeaveCoarse) and
+configs/radiation_box_2d.yaml (ForcedHeaveCoarse, dp 0.025) and
 configs/radiation_circle_2d.yaml (ForcedHeaveCircle) against the
 boundary-element solution (they need the floatsph binary in $FLOATSPH_BINARY)."""
 import math
@@ -80,21 +80,23 @@ def run_forced_heave(test, scene_name, dp):
 
 
 class ForcedHeaveCoarse(unittest.TestCase):
-    """configs/radiation_box_2d.yaml at dp 0.02 (10 particles per beam, 5 per
-    draft): omega sqrt(B/2g) = 1, BEM a33 = 20.06 kg/m, b33 = 28.45 kg/m/s
-    (B/T = 2, h/T = 2.5). Measured at this dp (README, Radiation and response
-    in waves: measurements): a33 +17 %, b33 +113 % (2.13 times the BEM: the
-    flow separating at the box's two sharp bottom corners dissipates what the
+    """configs/radiation_box_2d.yaml at dp 0.025 (8 particles per beam, 4 per
+    draft, 10 per depth: the depth a whole number of dp): omega sqrt(B/2g) =
+    1, BEM a33 = 20.06 kg/m, b33 = 28.45 kg/m/s (B/T = 2, h/T = 2.5).
+    Measured at this dp (README, Radiation and response in waves:
+    measurements): a33 +5.7 %, b33 +115 % (2.15 times the BEM: the flow
+    separating at the box's two sharp bottom corners dissipates what the
     waves do not carry away; the circle below has no corners), mean force
-    +10 % of rho g B T. The bounds: a33 within 25 %, b33 above the BEM's
-    (dissipation only adds) and below 3 times it, the mean within 15 %."""
+    -0.1 % of rho g B T. The bounds: a33 within 10 % (the issue's target),
+    b33 above the BEM's (dissipation only adds) and below 3 times it, the
+    mean within 3 %."""
 
     def test_added_mass_and_damping_against_bem(self):
-        r = run_forced_heave(self, "radiation_box_2d.yaml", 0.02)
+        r = run_forced_heave(self, "radiation_box_2d.yaml", 0.025)
         self.assertAlmostEqual(r["heave_amplitude"], 0.01, delta=1e-4)
         self.assertEqual(r["periods_fitted"], 5)
-        self.assertLess(abs(r["mean_force_error"]), 0.15)
-        self.assertLess(abs(r["a33_error"]), 0.25)
+        self.assertLess(abs(r["mean_force_error"]), 0.03)
+        self.assertLess(abs(r["a33_error"]), 0.10)
         self.assertGreater(r["b33"], r["b33_bem"])
         self.assertLess(r["b33"], 3.0 * r["b33_bem"])
 
