@@ -58,10 +58,9 @@ std::vector<std::string> scene_warnings(const SceneConfig& s, const SourceMap& s
     const Real given = s.waves.enabled ? s.waves.depth : top;
     if (filled > 0 && std::abs(filled - given) > 0.01 * dp) {
       const std::string key = s.waves.enabled ? "waves.depth" : "fluid.blocks";
-      out.push_back(where(source, key) + (s.waves.enabled ? "" : "the highest top, ") +
-                    num(given) + " m above the floor, but the fluid stands " + num(filled) +
-                    " m deep (" + num(std::round(filled / dp)) + " layers of dp = " + num(dp) +
-                    " m): " +
+      out.push_back(where(source, key) + (s.waves.enabled ? "" : "the highest top, ") + num(given) +
+                    " m above the floor, but the fluid stands " + num(filled) + " m deep (" +
+                    num(std::round(filled / dp)) + " layers of dp = " + num(dp) + " m): " +
                     (s.waves.enabled ? "the paddle's stroke and the wave analyses take waves.depth"
                                      : "the wave and radiation analyses take the block's top") +
                     "; make the depth a whole number of dp");
