@@ -45,8 +45,7 @@ std::vector<std::string> scene_warnings(const SceneConfig& s, const SourceMap& s
   if (s.waves.enabled || !s.damping_zones.empty()) {
     // The fluid lattice fills a box with nodes floor + (i + 1/2) dp up to its
     // top (sph/lattice.cpp): the water stands a whole number of dp deep. A
-    // wave scene's theory (waves.depth) and the wave and radiation analyses
-    // (the highest block top) take the depth as given.
+    // wave scene's theory and analyses take waves.depth as given.
     const Real dp = s.fluid.dp, floor = s.domain.tank.min[2];
     Real filled = -1, top = -1;
     for (const FluidBlock& b : s.fluid.blocks) {
@@ -62,7 +61,7 @@ std::vector<std::string> scene_warnings(const SceneConfig& s, const SourceMap& s
                     " m above the floor, but the fluid stands " + num(filled) + " m deep (" +
                     num(std::round(filled / dp)) + " layers of dp = " + num(dp) + " m): " +
                     (s.waves.enabled ? "the paddle's stroke and the wave analyses take waves.depth"
-                                     : "the wave and radiation analyses take the block's top") +
+                                     : "the block's top is not the still-water level") +
                     "; make the depth a whole number of dp");
     }
   }

@@ -10,8 +10,9 @@ potential theory (tools/radiation.py) for the same section and depth.
 
 analyse: OUT is the run's folder (summary.json, bodies.csv). The body is the
 first prescribed sinusoid in heave; the section is its box (beam B, draft T
-from the still-water level, the top of the first fluid block) or its circle
-centred on that level (B = 2R, T = R); the depth h is that level above the
+from the still-water level: the highest fluid block's top as the lattice
+fills it, whole layers of dp above the floor) or its circle centred on that
+level (B = 2R, T = R); the depth h is that level above the
 tank floor. The hydrodynamic force is the fluid's heave force fz plus
 rho g B z (z from the rest height), its first harmonic fitted with a constant
 (the static buoyancy, reported against rho g A, A the immersed area) over
@@ -61,7 +62,7 @@ def section(scene):
     _, b = forced_body(scene)
     shape = b["shape"]["type"]
     floor = scene["domain"]["tank"]["min"][-1]
-    level = max(blk["box"]["max"][-1] for blk in scene["fluid"]["blocks"] if "box" in blk)
+    level = runner.filled_level(scene)  # where the water stands, whole layers of dp
     zc = b["position"][-1]
     if shape == "box":
         beam, height = b["shape"]["size"][0], b["shape"]["size"][-1]

@@ -55,6 +55,22 @@ class Fit(unittest.TestCase):
         self.assertAlmostEqual(r["mean_force"], 196.2, delta=1e-6)
         self.assertAlmostEqual(r["heave_amplitude"], 0.01, delta=1e-12)
 
+    def test_section_takes_the_level_the_fluid_stands_at(self):
+        # 0.25 m of water is 13 layers of dp 0.02 (0.26 m) and 10 of 0.025.
+        scene = {"fluid": {"dp": 0.02, "blocks": [{"box": {"min": [-1.0, 0.0], "max": [1.0, 0.25]}}]},
+                 "domain": {"tank": {"min": [-1.0, 0.0]}},
+                 "bodies": [{"name": "box", "motion": "prescribed", "prescribed": {"type": "sinusoid"},
+                             "shape": {"type": "box", "size": [0.2, 0.2]}, "position": [0.0, 0.25]}]}
+        sec = radiation_sph.section(scene)
+        self.assertAlmostEqual(sec["level"], 0.26, delta=1e-12)
+        self.assertAlmostEqual(sec["depth"], 0.26, delta=1e-12)
+        self.assertAlmostEqual(sec["draft"], 0.11, delta=1e-12)
+        self.assertAlmostEqual(sec["area"], 0.022, delta=1e-12)
+        scene["fluid"]["dp"] = 0.025
+        sec = radiation_sph.section(scene)
+        self.assertAlmostEqual(sec["level"], 0.25, delta=1e-12)
+        self.assertAlmostEqual(sec["draft"], 0.10, delta=1e-12)
+
     def test_noise_averages_out(self):
         # Noise of 10 % of the force amplitude on 250 samples: 1 % at most in a33.
         period = 0.5

@@ -1,6 +1,7 @@
 """Running the floatsph binary and reading its outputs."""
 import csv
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -43,6 +44,17 @@ def run_case(binary, scene, out_dir, sets=(), threads=1, log=None):
     os.makedirs(out_dir, exist_ok=True)
     shutil.move(log_path, os.path.join(out_dir, "run.log"))
     return rc, time.time() - t0
+
+
+def filled_level(scene):
+    """The still-water level the fluid stands at: the highest box block's top
+    as the lattice fills it, with whole layers of dp above the tank floor
+    (nodes floor + (i + 1/2) dp up to the top, sph/lattice.cpp): 0.25 m at dp
+    0.02 fills 13 layers, to 0.26 m."""
+    dp = scene["fluid"]["dp"]
+    floor = scene["domain"]["tank"]["min"][-1]
+    tops = [blk["box"]["max"][-1] for blk in scene["fluid"]["blocks"] if "box" in blk]
+    return max(floor + (math.floor((top - floor) / dp - 0.5 + 1e-9) + 1) * dp for top in tops)
 
 
 def read_summary(out_dir):
