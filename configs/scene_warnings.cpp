@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "configs/scene_resolve.h"
+#include "sph/lattice.h"
 
 namespace floatsph {
 namespace {
@@ -43,15 +44,14 @@ std::vector<std::string> scene_warnings(const SceneConfig& s, const SourceMap& s
                   num(derive_sound_speed(s)) + " m/s");
   }
   if (s.waves.enabled || !s.damping_zones.empty()) {
-    // The fluid lattice fills a box with nodes floor + (i + 1/2) dp up to its
-    // top (sph/lattice.cpp): the water stands a whole number of dp deep. A
-    // wave scene's theory and analyses take waves.depth as given.
+    // The fluid lattice (origin on the tank floor) fills a box with whole
+    // layers of dp: the water stands a whole number of dp deep. A wave
+    // scene's theory and analyses take waves.depth as given.
     const Real dp = s.fluid.dp, floor = s.domain.tank.min[2];
     Real filled = -1, top = -1;
     for (const FluidBlock& b : s.fluid.blocks) {
       if (b.kind != FluidBlockKind::Box) continue;
-      const Real layers = std::floor((b.max[2] - floor) / dp - 0.5 + 1e-9) + 1;
-      filled = std::max(filled, layers * dp);
+      filled = std::max(filled, lattice_filled_top(floor, dp, b.max[2]) - floor);
       top = std::max(top, b.max[2] - floor);
     }
     const Real given = s.waves.enabled ? s.waves.depth : top;

@@ -12,16 +12,10 @@ namespace {
 
 constexpr Real kTol = 1e-9;
 
-// Lattice index range [first, last] of nodes origin + (i+1/2) dp within [lo, hi].
-void node_range(Real origin, Real dp, Real lo, Real hi, long& first, long& last) {
-  first = static_cast<long>(std::ceil((lo - origin) / dp - 0.5 - kTol));
-  last = static_cast<long>(std::floor((hi - origin) / dp - 0.5 + kTol));
-}
-
 template <int Dim, class Fn>
 void for_each_node(const Lattice<Dim>& lat, const Vec<Dim>& lo, const Vec<Dim>& hi, Fn&& fn) {
   long f[Dim], l[Dim];
-  for (int d = 0; d < Dim; ++d) node_range(lat.origin[d], lat.dp, lo[d], hi[d], f[d], l[d]);
+  for (int d = 0; d < Dim; ++d) lattice_node_range(lat.origin[d], lat.dp, lo[d], hi[d], f[d], l[d]);
   long i[Dim];
   for (int d = 0; d < Dim; ++d) i[d] = f[d];
   for (int d = 0; d < Dim; ++d)

@@ -17,6 +17,23 @@ struct Lattice {
   Real dp = 0.01;
 };
 
+// Lattice index range [first, last] of the nodes origin + (i + 1/2) dp
+// within [lo, hi] along one axis (within a round-off of 1e-9 dp).
+inline void lattice_node_range(Real origin, Real dp, Real lo, Real hi, long& first, long& last) {
+  constexpr Real kTol = 1e-9;
+  first = static_cast<long>(std::ceil((lo - origin) / dp - 0.5 - kTol));
+  last = static_cast<long>(std::floor((hi - origin) / dp - 0.5 + kTol));
+}
+
+// Where a block filled from `origin` up to `hi` ends along that axis: the
+// last node's cell face, origin + (last + 1) dp (0.25 m at dp 0.02 fills 13
+// layers, to 0.26 m).
+inline Real lattice_filled_top(Real origin, Real dp, Real hi) {
+  long first = 0, last = 0;
+  lattice_node_range(origin, dp, origin, hi, first, last);
+  return origin + static_cast<Real>(last + 1) * dp;
+}
+
 // Fills the lattice nodes inside [lo, hi]; returns how many were added.
 template <int Dim>
 std::size_t add_fluid_box(ParticleSet<Dim>& ps, const Lattice<Dim>& lat, const Vec<Dim>& lo,

@@ -49,7 +49,7 @@ def run_case(binary, scene, out_dir, sets=(), threads=1, log=None):
 def filled_level(scene):
     """The still-water level the fluid stands at: the highest box block's top
     as the lattice fills it, with whole layers of dp above the tank floor
-    (nodes floor + (i + 1/2) dp up to the top, sph/lattice.cpp): 0.25 m at dp
+    (nodes floor + (i + 1/2) dp up to the top, sph/lattice.h): 0.25 m at dp
     0.02 fills 13 layers, to 0.26 m."""
     dp = scene["fluid"]["dp"]
     floor = scene["domain"]["tank"]["min"][-1]
