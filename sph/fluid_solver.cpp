@@ -95,13 +95,25 @@ Real FluidSolver<Dim>::step(Real dt_cap) {
   // Post-step passes on the final positions (the grid holds the half-step ones).
   const bool shepard_now = opt_.shepard_every > 0 && steps_ % opt_.shepard_every == 0;
   if (shepard_now || opt_.shifting) {
-    rebuild_grid();
+    // Shifting reads the force pass's list, which holds every pair within the
+    // support while it is not stale (a grid scan tests 3-4 times as many
+    // pairs). When the step's moves made it stale, this one pass scans the
+    // grid, and the next step re-sorts the particles and rebuilds the list:
+    // not here, since the bodies still read this step's forces by index.
+    const bool list_fresh = opt_.shifting && !list_.stale(ps_.position);
+    if (shepard_now || !list_fresh) rebuild_grid();
     // Both passes weigh neighbours by the kernel the force model was built with.
     with_kernel<Dim>(forces_->kernel(), opt_.h, [&](const auto& kernel) {
       if (shepard_now) apply_shepard_filter(ps_, grid_, kernel);
-      // The Shepard filter moves no particle: the grid is still valid.
-      if (opt_.shifting)
-        apply_particle_shifting(ps_, grid_, kernel, opt_.h, opt_.dp, dt, opt_.shifting_settings);
+      // The Shepard filter moves no particle: the grid and the list stay valid.
+      if (opt_.shifting) {
+        if (list_fresh)
+          apply_particle_shifting(ps_, ListNeighbors<Dim>(list_), kernel, opt_.h, opt_.dp, dt,
+                                  opt_.shifting_settings);
+        else
+          apply_particle_shifting(ps_, grid_, kernel, opt_.h, opt_.dp, dt,
+                                  opt_.shifting_settings);
+      }
     });
   }
   const double after = timings_.forces + timings_.neighbor_search + timings_.boundary_motion;

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <vector>
 
+#include "sph/list_neighbors.h"
 #include "sph/neighbor_grid.h"
 #include "sph/particle_set.h"
 #include "sph/scheme_options.h"
@@ -32,11 +33,12 @@
 namespace floatsph {
 
 // Returns the number of fluid particles treated as free surface (for tests
-// and diagnostics).
-template <int Dim, class Kernel>
-int apply_particle_shifting(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
-                            const Kernel& kernel, Real h, Real dp, Real dt,
-                            const ShiftingSettings& s) {
+// and diagnostics). `grid` is anything with NeighborGrid's
+// for_each_neighbor(a, x, fn) over the support: the grid itself, or the
+// force pass's Verlet list through ListNeighbors (what the solver uses).
+template <int Dim, class Kernel, class Neighbors>
+int apply_particle_shifting(ParticleSet<Dim>& ps, const Neighbors& grid, const Kernel& kernel,
+                            Real h, Real dp, Real dt, const ShiftingSettings& s) {
   const int n = static_cast<int>(ps.size());
   std::vector<Vec<Dim>> grad_c(n, Vec<Dim>::Zero()), grad_c_solid(n, Vec<Dim>::Zero());
   std::vector<char> surface(n, 0);
@@ -59,7 +61,21 @@ int apply_particle_shifting(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
     grad_c_solid[a] = g_solid;
     if (div_r < s.surface_threshold) surface[a] = 1, ++surface_count;
   }
-  // Pass 2: the shift. Within a kernel support of the surface the support is
+  // Pass 2: each fluid particle's nearest surface particle within the
+  // support, found from the surface particles' side (a thin layer: far
+  // fewer scans than one per particle), in index order, so that the result
+  // is the same for any thread count; ties go to the lower index.
+  std::vector<int> nearest(n, -1);
+  std::vector<Real> nearest_r2(n, 0.0);
+  if (surface_count > 0)
+    for (int a = 0; a < n; ++a) {
+      if (!surface[a]) continue;
+      grid.for_each_neighbor(a, ps.position, [&](int b, const Vec<Dim>&, Real r2) {
+        if (ps.kind[b] != ParticleKind::Fluid) return;
+        if (nearest[b] < 0 || r2 < nearest_r2[b]) nearest[b] = a, nearest_r2[b] = r2;
+      });
+    }
+  // Pass 3: the shift. Within a kernel support of the surface the support is
   // truncated too, so there the part of the shift along the nearest surface
   // particle's normal n = -grad C / |grad C| is removed.
   std::vector<Vec<Dim>> shift(n, Vec<Dim>::Zero());
@@ -70,15 +86,10 @@ int apply_particle_shifting(ParticleSet<Dim>& ps, const NeighborGrid<Dim>& grid,
     const Real D = s.coefficient * h * ps.velocity[a].norm() * dt;
     if (D == 0.0) continue;
     Vec<Dim> dr = -D * grad_c[a];
-    int nearest = -1;
-    Real nearest_r2 = 0.0;
-    grid.for_each_neighbor(a, ps.position, [&](int b, const Vec<Dim>&, Real r2) {
-      if (surface[b] && (nearest < 0 || r2 < nearest_r2)) nearest = b, nearest_r2 = r2;
-    });
-    if (nearest >= 0) {
-      const Real g = grad_c[nearest].norm();
+    if (nearest[a] >= 0) {
+      const Real g = grad_c[nearest[a]].norm();
       if (g > 0.0) {
-        const Vec<Dim> nrm = -grad_c[nearest] / g;
+        const Vec<Dim> nrm = -grad_c[nearest[a]] / g;
         dr -= dr.dot(nrm) * nrm;
       }
     }

@@ -258,14 +258,15 @@ TEST(KernelUsers, ParticleShiftingUsesTheScenesKernel) {
     shifted.step(1.0);
     plain.step(1.0);
     ASSERT_EQ(shifted.last_dt(), plain.last_dt());
-    plain.rebuild_grid();
+    // The solver shifts on its neighbour list while the step left it fresh.
+    ASSERT_FALSE(plain.neighbor_list().stale(plain.particles().position));
     const Real moved = max_position_difference(shifted.particles(), plain.particles());
     EXPECT_GT(moved, 0.0) << name;  // the shift did something
     for (const auto& [other, other_name] : kernel_names) {
       ParticleSet<2> by_hand = plain.particles();
       with_kernel<2>(other, kH, [&](const auto& k) {
-        apply_particle_shifting(by_hand, plain.grid(), k, kH, kDp, plain.last_dt(),
-                                with.shifting_settings);
+        apply_particle_shifting(by_hand, ListNeighbors<2>(plain.neighbor_list()), k, kH, kDp,
+                                plain.last_dt(), with.shifting_settings);
       });
       const Real diff = max_position_difference(shifted.particles(), by_hand);
       if (other == type) {

@@ -10,6 +10,8 @@
 #include <random>
 
 #include "sph/kernels.h"
+#include "sph/list_neighbors.h"
+#include "sph/neighbor_list.h"
 #include "tests/sph/sph_test_util.h"
 
 namespace floatsph {
@@ -164,6 +166,47 @@ TEST(ParticleShifting, BesideACurvedShellTheFluidShiftsOnlyAlongIt) {
   ASSERT_GT(beside, 50);
   EXPECT_GT(radial_raw, 1e-4 * kDp);  // the curved shell leaves a gradient to follow
   EXPECT_LT(radial, 0.1 * radial_raw);
+}
+
+// The solver shifts on the force pass's Verlet list (ListNeighbors), built
+// on earlier positions: it must find the same neighbours as a grid scan of
+// the current ones, surface particles and the nearest-surface projection
+// included. A disordered block with a free surface on all sides, a wall
+// row below it and random velocities; the particles move by up to a
+// quarter of the skin after the list is built (it is then still fresh).
+TEST(ParticleShifting, OnTheNeighbourListEqualsTheGridScan) {
+  ParticleSet<2> ps = disordered_block(0.3, 11);
+  for (int i = 0; i < 30; ++i)
+    ps.add(Vec<2>((i + 0.5) * kDp, -0.5 * kDp), Vec<2>::Zero(), 1000.0, 1000.0 * kDp * kDp,
+           ParticleKind::Wall);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<Real> u(-1.0, 1.0);
+  for (auto& v : ps.velocity) v = Vec<2>(u(rng), u(rng));
+  const Real skin = 0.1 * 2.0 * kH;
+  NeighborList<2> list;
+  list.build(ps.position, ps.kind, 2.0 * kH, skin);
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind[i] == ParticleKind::Fluid) ps.position[i] += 0.25 * skin * Vec<2>(u(rng), u(rng)) / 1.5;
+  ASSERT_FALSE(list.stale(ps.position));
+  ParticleSet<2> by_grid = ps, by_list = ps;
+  NeighborGrid<2> grid(2.0 * kH);
+  grid.build(ps.position);
+  const Real dt = 0.2 * kH / 40.0;
+  ShiftingSettings s;
+  const int surface_grid = apply_particle_shifting(by_grid, grid, WendlandC2<2>(kH), kH, kDp, dt, s);
+  const int surface_list =
+      apply_particle_shifting(by_list, ListNeighbors<2>(list), WendlandC2<2>(kH), kH, kDp, dt, s);
+  Real largest = 0.0, differ = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    largest = std::max(largest, (by_grid.position[i] - ps.position[i]).norm());
+    differ = std::max(differ, (by_list.position[i] - by_grid.position[i]).norm());
+  }
+  std::printf("[ measured ] %d surface particles; largest shift %.3e dp, list against grid %.1e dp\n",
+              surface_list, largest / kDp, differ / kDp);
+  EXPECT_EQ(surface_list, surface_grid);
+  EXPECT_GT(surface_list, 40);
+  EXPECT_GT(largest, 1e-3 * kDp);      // the shift did something
+  EXPECT_LT(differ, 1e-12 * largest);  // the same up to the order of the sums
 }
 
 TEST(ParticleShifting, FluidAtRestDoesNotMove) {
