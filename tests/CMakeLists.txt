@@ -42,6 +42,9 @@ if(FLOATSPH_PYTHON3)
   endforeach()
   add_test(NAME WaveAnalysis.Records
            COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_wave_analysis.py)
+  # tools/wave_grid.py: the kh x H/L grid's flumes and its analysis, on made-up records.
+  add_test(NAME WaveGrid.FlumesAndAnalysis
+           COMMAND ${FLOATSPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_wave_grid.py)
   # tools/radiation_sph.py: the fit on synthetic records, a coarse forced-heave
   # SPH run (configs/radiation_box_2d.yaml, dp 0.025) and the half-immersed circle
   # (configs/radiation_circle_2d.yaml, dp 0.0125) against the BEM's a33 and b33.
