@@ -125,7 +125,7 @@ def main():
     def one(item):
         case, v, dp = item
         print("[convergence] %s %s dp = %g" % (case, v, dp), flush=True)
-        r = run_and_analyse(binary, case, a.base, a.out, a.threads, VARIANTS[v] + a.sets + case_sets.get(case, []), dp=dp,
+        r = run_and_analyse(binary, case, a.base, a.out, a.threads, VARIANTS[v] + cases.case_sets(case, v) + a.sets + case_sets.get(case, []), dp=dp,
                             tag="%s/%s/dp_%g" % (case, v, dp), rerun=not a.no_run)
         return dict(dp=dp, wall=r["wall"], particles=r["particles"], status=r["status"],
                     err=cases.primary_error(case, r["rows"]), published=cases.published_difference(case, r["rows"]),

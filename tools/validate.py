@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Run the study's cases (configs/paper/*.yaml) and compare with references.
+"""Run the study's cases (configs/paper/*.yaml) and the wave cases and compare with references.
 
   /usr/bin/python3 tools/validate.py [--level coarse|study|fine] [--variants modern,paper]
                                      [--out validation] [--threads N] [CASE ...]
@@ -32,7 +32,7 @@ def cell(text):
 def run_and_analyse(binary, case, level, out_root, threads, extra_sets=(), dp=None, tag=None, rerun=True):
     dp = dp if dp is not None else cases.dp_for(case, level)
     out_dir = os.path.join(out_root, tag or case)
-    scene = os.path.join(runner.CONFIG_DIR, case + ".yaml")
+    scene = cases.scene_path(case)
     sets = ["fluid.dp=%g" % dp] + list(extra_sets)
     if rerun or runner.read_summary(out_dir) is None:
         rc, secs = runner.run_case(binary, scene, out_dir, sets, threads)
@@ -97,6 +97,8 @@ def write_report(path, level, by_variant, binary, threads):
               "(pressure_fields.png) and its peaks are reported, not scored.",
               "- Cylinder entry: free-surface snapshots are plotted (snapshots.png), not scored.",
               "- Forced exit: no public data; symmetry and layer thickness are reported, not scored.",
+              "- Waves: the piston flume and the forced-heave box only; the flap with active absorption, "
+              "the response in waves and the sixty-period runs have their own tools (README).",
               "", "Per-case folders (LEVEL/VARIANT/CASE) hold series.csv, PNG plots (reference laid over), "
               "metrics.json and the run itself."]
     with open(path, "w") as f:
@@ -130,7 +132,8 @@ def main():
         known = {}
         for n in names:
             print("[validate] %s (%s) at dp = %g ..." % (n, v, cases.dp_for(n, a.level)), flush=True)
-            r = run_and_analyse(binary, n, a.level, root, a.threads, variants.VARIANTS[v] + a.sets,
+            r = run_and_analyse(binary, n, a.level, root, a.threads,
+                                variants.VARIANTS[v] + cases.case_sets(n, v) + a.sets,
                                 rerun=not a.no_run)
             print("[validate]   %s, %.1f s, %s particles" % (r["status"], r["wall"], r["particles"]), flush=True)
             for m in r["rows"]:

@@ -28,7 +28,40 @@ CASES = {
     "cylinder_entry_1000": dict(kind="cylinder_entry", rho_b=1000, coarse=0.0085, study=0.0065),
     "cylinder_exit_forced": dict(kind="cylinder_exit", coarse=0.04, study=0.02),
     "cylinder_buoyant_rise": dict(kind="buoyant", coarse=0.05, study=0.0175),
+    # Waves (scenes in configs/, not configs/paper): the piston flume's heights
+    # and zone reflection (windows as tests/integration/wave_flume_test.cpp),
+    # the forced-heave box against the BEM. `paper` runs them with the study's
+    # scheme (the scenes state `modern`).
+    "wave_flume_piston": dict(kind="wave_flume", scene="wave_flume_2d.yaml", coarse=0.025,
+                              study=0.0125, generation=(4.5, 7.0), reflection=(7.0, 9.0),
+                              pair=("eta_2L", "eta_2L_b"), time_end=9.0),
+    "radiation_box": dict(kind="radiation", scene="radiation_box_2d.yaml", coarse=0.025,
+                          study=0.01),
 }
+
+# The study's scheme on a scene that states the `modern` preset.
+PAPER_SCHEME = ["scheme.preset=paper", "coupling.force=pressure_integration",
+                "coupling.interval_steps=10"]
+
+
+def scene_path(case):
+    """The case's scene: configs/paper/CASE.yaml, or the `scene` under configs/."""
+    c = CASES[case]
+    if "scene" in c:
+        return os.path.join(runner.SOURCE_DIR, "configs", c["scene"])
+    return os.path.join(runner.CONFIG_DIR, case + ".yaml")
+
+
+def case_sets(case, variant):
+    """--set overrides a case adds to a variant's: the study's scheme for the
+    `paper` variants of a scene that states `modern`, and the case's end time."""
+    c = CASES[case]
+    sets = []
+    if "scene" in c and variant.startswith("paper"):
+        sets += PAPER_SCHEME
+    if "time_end" in c:
+        sets.append("time.end=%g" % c["time_end"])
+    return sets
 
 
 def dp_for(case, level):
@@ -704,7 +737,12 @@ ANALYSES = {
 
 
 def analyse(case, out_dir, summary, dp):
-    return ANALYSES[CASES[case]["kind"]](case, out_dir, summary, dp)
+    kind = CASES[case]["kind"]
+    if kind in ("wave_flume", "radiation"):
+        from . import wave_cases  # imports tools/radiation_sph.py
+        fn = wave_cases.analyse_wave_flume if kind == "wave_flume" else wave_cases.analyse_radiation
+        return fn(case, out_dir, summary, dp, CASES[case])
+    return ANALYSES[kind](case, out_dir, summary, dp)
 
 
 # The error convergence.py tracks per case kind: (metric prefix, field).
