@@ -22,7 +22,8 @@ travel of the wave's front (group velocity) to the last probe.
 
 CSV columns: kh, steepness, period_s, wavelength_m, height_m, ursell (H L^2
 / h^3), dp_m, per_depth, per_height, per_length, particles, window_s,
-H_<n>L (first-harmonic height / target at n wavelengths), incident_2L
+H_<n>L (first-harmonic height / target at n wavelengths), crest_trough_2L
+(the mean crest-to-trough height per period at 2 L / target), incident_2L
 (Goda & Suzuki), kr_2L, decay_per_L (exp of the slope of ln H over 1 .. n
 L, minus 1), cpu_s_per_period, status.
 """
@@ -33,6 +34,7 @@ import math
 import os
 import sys
 
+import numpy as np
 import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -117,6 +119,19 @@ def flume(kh, steepness, depth=0.25, per_depth=10, per_length=50, lengths=4):
     return scene, info
 
 
+def crest_to_trough(t, eta, period, t0, t1):
+    """The mean over the whole periods in [t0, t1] of max - min of eta."""
+    t, eta = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)
+    heights = []
+    start = t0
+    while start + period <= t1 + 1e-9:
+        keep = (t >= start) & (t < start + period)
+        if keep.sum() >= 4:
+            heights.append(eta[keep].max() - eta[keep].min())
+        start += period
+    return float(np.mean(heights)) if heights else float("nan")
+
+
 def analyse_one(out_dir, info):
     """One run's row: heights at the probes over its window, the pair, the decay."""
     row = {k: info[k] for k in ("kh", "steepness", "period", "wavelength", "height", "ursell",
@@ -137,6 +152,11 @@ def analyse_one(out_dir, info):
         row["H_%dL" % n] = p["ratio_to_target"]
         xs.append(p["x"])
         hs.append(p["first_harmonic_height"])
+    # Crest to trough, period by period, at 2 L: the wave's height where the
+    # first harmonic is not all of it (a nonlinear, high-Ursell wave).
+    probes = runner.read_probes(out_dir)
+    row["crest_trough_2L"] = crest_to_trough(probes["t"], probes["eta_2L"], info["period"],
+                                             *info["window"]) / info["height"]
     row["incident_2L"] = res["separation"]["incident_height"] / info["height"]
     row["kr_2L"] = res["separation"]["reflection_coefficient"]
     row["decay_per_L"] = wa.decay_per_wavelength(xs, hs, info["wavelength"])
@@ -152,7 +172,7 @@ COLUMNS = ["kh", "steepness", "period_s", "wavelength_m", "height_m", "ursell", 
 
 def write_csv(path, rows, lengths):
     cols = COLUMNS + ["H_%dL" % n for n in range(1, lengths + 1)] + [
-        "incident_2L", "kr_2L", "decay_per_L", "cpu_s_per_period", "status"]
+        "crest_trough_2L", "incident_2L", "kr_2L", "decay_per_L", "cpu_s_per_period", "status"]
     rename = {"period_s": "period", "wavelength_m": "wavelength", "height_m": "height",
               "dp_m": "dp", "window_s": "window"}
     tmp = path + ".tmp"
@@ -170,7 +190,8 @@ def write_csv(path, rows, lengths):
 
 def print_table(rows, lengths):
     head = "| kh | H/L | T (s) | per depth / H / L | Ursell | 0.5 L | " + " | ".join(
-        "%d L" % n for n in range(1, lengths + 1)) + " | incident 2 L | K_r | per L | CPU s per T |"
+        "%d L" % n for n in range(1, lengths + 1)) + (" | crest-trough 2 L | incident 2 L | K_r | "
+                                                 "per L | CPU s per T |")
     print(head)
     print("|" + "---|" * (head.count("|") - 1))
     for r in rows:
@@ -180,12 +201,12 @@ def print_table(rows, lengths):
                 r["per_length"], r["ursell"], r.get("status")))
             continue
         cells = ["%+.1f %%" % (100 * (r["H_%dL" % n] - 1)) for n in range(1, lengths + 1)]
-        print("| %g | %g | %.3f | %.0f / %.1f / %.0f | %.0f | %+.1f %% | %s | %+.1f %% | %.3f | "
-              "%+.2f %% | %.0f |" % (
+        print("| %g | %g | %.3f | %.0f / %.1f / %.0f | %.0f | %+.1f %% | %s | %+.1f %% | %+.1f %% | "
+              "%.3f | %+.2f %% | %.0f |" % (
                   r["kh"], r["steepness"], r["period"], r["per_depth"], r["per_height"],
                   r["per_length"], r["ursell"], 100 * (r["H_05L"] - 1), " | ".join(cells),
-                  100 * (r["incident_2L"] - 1), r["kr_2L"], 100 * r["decay_per_L"],
-                  r["cpu_s_per_period"]))
+                  100 * (r["crest_trough_2L"] - 1), 100 * (r["incident_2L"] - 1), r["kr_2L"],
+                  100 * r["decay_per_L"], r["cpu_s_per_period"]))
 
 
 def plot(path, rows, lengths):

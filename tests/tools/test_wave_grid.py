@@ -86,10 +86,22 @@ class Analysis(unittest.TestCase):
         for n in (1, 2, 3):
             self.assertAlmostEqual(row["H_%dL" % n], (1 - decay) ** n, delta=a_r + 1e-3)
         self.assertAlmostEqual(row["incident_2L"], (1 - decay) ** 2, delta=0.01)
+        self.assertAlmostEqual(row["crest_trough_2L"], (1 - decay) ** 2, delta=a_r + 2e-3)
         self.assertAlmostEqual(row["kr_2L"], a_r / (1 - decay) ** 2, delta=0.01)
         self.assertAlmostEqual(row["decay_per_L"], -decay, delta=0.012)
         self.assertAlmostEqual(row["cpu_s_per_period"], 100.0 * T / t[-1], delta=1e-9)
         self.assertEqual(row["particles"], 2670)
+
+    def test_crest_to_trough_of_a_steep_record(self):
+        # 0.015 cos wt + 0.005 cos 2wt: crest 0.02 at wt = 0, trough -0.010625
+        # at cos wt = -3/4: height 0.030625, where the first harmonic alone
+        # gives 0.03.
+        T = 1.3
+        t = np.arange(0.0, 10.0, T / 400)
+        w = 2 * math.pi / T
+        eta = 0.015 * np.cos(w * t) + 0.005 * np.cos(2 * w * t) + 0.005
+        self.assertAlmostEqual(wave_grid.crest_to_trough(t, eta, T, 2.0, 2.0 + 5 * T), 0.030625,
+                               delta=2e-6)
 
     def test_a_failed_run_is_a_row_with_its_message(self):
         _, info = wave_grid.flume(3.0, 0.05, lengths=3)
