@@ -196,12 +196,12 @@ def print_table(rows, lengths):
     print("|" + "---|" * (head.count("|") - 1))
     for r in rows:
         if r.get("status") != "ok":
-            print("| %g | %g | %.3f | %.0f / %.1f / %.0f | %.0f | %s |" % (
+            print("| %g | %g | %.3f | %.0f / %.1f / %.0f | %.2g | %s |" % (
                 r["kh"], r["steepness"], r["period"], r["per_depth"], r["per_height"],
                 r["per_length"], r["ursell"], r.get("status")))
             continue
         cells = ["%+.1f %%" % (100 * (r["H_%dL" % n] - 1)) for n in range(1, lengths + 1)]
-        print("| %g | %g | %.3f | %.0f / %.1f / %.0f | %.0f | %+.1f %% | %s | %+.1f %% | %+.1f %% | "
+        print("| %g | %g | %.3f | %.0f / %.1f / %.0f | %.2g | %+.1f %% | %s | %+.1f %% | %+.1f %% | "
               "%.3f | %+.2f %% | %.0f |" % (
                   r["kh"], r["steepness"], r["period"], r["per_depth"], r["per_height"],
                   r["per_length"], r["ursell"], 100 * (r["H_05L"] - 1), " | ".join(cells),
