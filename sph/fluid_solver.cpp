@@ -111,8 +111,7 @@ Real FluidSolver<Dim>::step(Real dt_cap) {
           apply_particle_shifting(ps_, ListNeighbors<Dim>(list_), kernel, opt_.h, opt_.dp, dt,
                                   opt_.shifting_settings);
         else
-          apply_particle_shifting(ps_, grid_, kernel, opt_.h, opt_.dp, dt,
-                                  opt_.shifting_settings);
+          apply_particle_shifting(ps_, grid_, kernel, opt_.h, opt_.dp, dt, opt_.shifting_settings);
       }
     });
   }

@@ -186,14 +186,16 @@ TEST(ParticleShifting, OnTheNeighbourListEqualsTheGridScan) {
   NeighborList<2> list;
   list.build(ps.position, ps.kind, 2.0 * kH, skin);
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ps.kind[i] == ParticleKind::Fluid) ps.position[i] += 0.25 * skin * Vec<2>(u(rng), u(rng)) / 1.5;
+    if (ps.kind[i] == ParticleKind::Fluid)
+      ps.position[i] += 0.25 * skin * Vec<2>(u(rng), u(rng)) / 1.5;
   ASSERT_FALSE(list.stale(ps.position));
   ParticleSet<2> by_grid = ps, by_list = ps;
   NeighborGrid<2> grid(2.0 * kH);
   grid.build(ps.position);
   const Real dt = 0.2 * kH / 40.0;
   ShiftingSettings s;
-  const int surface_grid = apply_particle_shifting(by_grid, grid, WendlandC2<2>(kH), kH, kDp, dt, s);
+  const int surface_grid =
+      apply_particle_shifting(by_grid, grid, WendlandC2<2>(kH), kH, kDp, dt, s);
   const int surface_list =
       apply_particle_shifting(by_list, ListNeighbors<2>(list), WendlandC2<2>(kH), kH, kDp, dt, s);
   Real largest = 0.0, differ = 0.0;
@@ -201,8 +203,9 @@ TEST(ParticleShifting, OnTheNeighbourListEqualsTheGridScan) {
     largest = std::max(largest, (by_grid.position[i] - ps.position[i]).norm());
     differ = std::max(differ, (by_list.position[i] - by_grid.position[i]).norm());
   }
-  std::printf("[ measured ] %d surface particles; largest shift %.3e dp, list against grid %.1e dp\n",
-              surface_list, largest / kDp, differ / kDp);
+  std::printf(
+      "[ measured ] %d surface particles; largest shift %.3e dp, list against grid %.1e dp\n",
+      surface_list, largest / kDp, differ / kDp);
   EXPECT_EQ(surface_list, surface_grid);
   EXPECT_GT(surface_list, 40);
   EXPECT_GT(largest, 1e-3 * kDp);      // the shift did something
