@@ -6,6 +6,9 @@
 // stale for the positions given, it holds every pair within radius on them.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "sph/neighbor_list.h"
 #include "sph/real.h"
 
