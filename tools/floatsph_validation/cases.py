@@ -727,22 +727,31 @@ def analyse_cylinder_exit(case, out_dir, summary, dp):
     return rows
 
 
+# ------------------------------------------------------------------ waves
+# In wave_cases.py, imported when used (it imports tools/radiation_sph.py).
+def analyse_wave_flume(case, out_dir, summary, dp):
+    from . import wave_cases
+    return wave_cases.analyse_wave_flume(case, out_dir, summary, dp, CASES[case])
+
+
+def analyse_radiation(case, out_dir, summary, dp):
+    from . import wave_cases
+    return wave_cases.analyse_radiation(case, out_dir, summary, dp, CASES[case])
+
+
 ANALYSES = {
     "wedge_forced": analyse_wedge_forced,
     "wedge_free_fall": analyse_wedge_free_fall,
     "cylinder_entry": analyse_cylinder_entry,
     "buoyant": analyse_buoyant,
     "cylinder_exit": analyse_cylinder_exit,
+    "wave_flume": analyse_wave_flume,
+    "radiation": analyse_radiation,
 }
 
 
 def analyse(case, out_dir, summary, dp):
-    kind = CASES[case]["kind"]
-    if kind in ("wave_flume", "radiation"):
-        from . import wave_cases  # imports tools/radiation_sph.py
-        fn = wave_cases.analyse_wave_flume if kind == "wave_flume" else wave_cases.analyse_radiation
-        return fn(case, out_dir, summary, dp, CASES[case])
-    return ANALYSES[kind](case, out_dir, summary, dp)
+    return ANALYSES[CASES[case]["kind"]](case, out_dir, summary, dp)
 
 
 # The error convergence.py tracks per case kind: (metric prefix, field).

@@ -15,17 +15,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from . import runner  # noqa: E402
+from .cases import row as _row  # noqa: E402
 from . import wave_analysis as wa  # noqa: E402
 
 TOOLS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if TOOLS not in sys.path:
     sys.path.insert(0, TOOLS)
 import radiation_sph  # noqa: E402  (tools/radiation_sph.py)
-
-
-def _row(metric, reference, ours, error, target, met, note=""):
-    return dict(metric=metric, reference=reference, ours=ours, error=error, target=target,
-                met=met, note=note)
 
 
 def _write_series(path, columns):
