@@ -19,6 +19,12 @@ foreach(entry IN LISTS kernel_entries)
     foreach(FLOATSPH_REAL float double)
       set(instance ${CMAKE_CURRENT_BINARY_DIR}/generated/force_model_${FLOATSPH_DIM}d_${FLOATSPH_KERNEL}_${FLOATSPH_REAL}.cpp)
       configure_file(force_model_instance.cpp.in ${instance} @ONLY)
+      # For the vectorised row loop (sph/fluid_forces.h): no loop splitting
+      # (GCC would split it at its masked tail, b < end, and run both parts'
+      # remainders as scalar loops), and no trapping math (without masked
+      # instructions, AVX2 and SSE2, the masked lanes' products could trap,
+      # so the loop's selects were not if-converted). Neither changes a value.
+      set_source_files_properties(${instance} PROPERTIES COMPILE_OPTIONS "-fno-split-loops;-fno-trapping-math")
       list(APPEND FLOATSPH_SPH_SOURCES ${instance})
     endforeach()
   endforeach()

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 #include <vector>
@@ -34,6 +35,7 @@
 #include "sph/equation_of_state.h"
 #include "sph/force_model.h"
 #include "sph/neighbor_list.h"
+#include "sph/simd_dispatch.h"
 #include "sph/viscosity.h"
 #include "sph/wall_pressure.h"
 
@@ -74,6 +76,9 @@ class FluidForces final : public ForceModel<Dim> {
     // Adami walls read the list (sph/boundary_treatment.h), not the grid.
     return Viscosity::has_stress || samples.size() > 0;
   }
+  bool uses_row_ranges() const override {
+    return select_row_loop() != nullptr && !opt_.xsph && !opt_.tensile_correction;
+  }
   KernelType kernel() const override { return Kernel::type; }
   ViscosityType viscosity() const override { return Viscosity::type; }
   Precision precision() const override {
@@ -94,7 +99,9 @@ class FluidForces final : public ForceModel<Dim> {
     const bool dbc = opt_.boundary == BoundaryType::Dbc;
     const T solid_visc = T(opt_.boundary_viscosity_factor);
     const int* nb = list.neighbors();
-    accum_.assign(n, Accum{});
+    for (int d = 0; d < Dim; ++d) acc_[d].assign(n + kPad, T(0));
+    drho_acc_.assign(n + kPad, T(0));
+    mu_acc_.assign(n + kPad, T(0));
     if (opt_.xsph) xsph_accum_.assign(static_cast<std::size_t>(n) * Dim, T(0));
     // Each fluid-fluid pair is evaluated once, by its lower particle, which
     // adds the partner's share to the partner (at most upper_span() indices
@@ -102,7 +109,18 @@ class FluidForces final : public ForceModel<Dim> {
     // phases, even blocks then odd ones: blocks of one phase write disjoint
     // ranges, so there are no races, and every particle's sums are added in an
     // order fixed by the list alone, the same for any thread count.
-    const int block = std::max(list.upper_span(), kMinBlock);
+    // With row ranges (particles in the list's cell order) the fluid-fluid
+    // pairs of scheme.precision single are read contiguously from the rows
+    // of cells, a loop vectorised for AVX2 or AVX-512 (rows_body). Measured
+    // slower than the list loop (README, Speed): double precision (8 lanes
+    // at most for ~3x the list's pairs), SSE2 alone; XSPH and Monaghan's
+    // tensile term are not in it. Those keep the list loop.
+    const RowLoop row_loop = select_row_loop();
+    const bool rows =
+        row_loop != nullptr && list.has_row_ranges() && !opt_.xsph && !opt_.tensile_correction;
+    const int* row_ranges = list.row_ranges();
+    constexpr int kRows = NeighborList<Dim>::kRowsPerParticle;
+    const int block = std::max(rows ? list.row_span() + kPad : list.upper_span(), kMinBlock);
     const int blocks = n == 0 ? 0 : (n - 1) / block + 1;
     for (int phase = 0; phase < 2; ++phase) {
 #pragma omp parallel for schedule(dynamic, 1)
@@ -114,12 +132,14 @@ class FluidForces final : public ForceModel<Dim> {
           const std::int64_t b0 = list.begin(a), bu = list.upper(a), b1 = list.split(a),
                              b2 = list.end(a);
           if (kind == ParticleKind::Fluid) {
-            sum_fluid_pairs_once(a, nb + bu, b1 - bu, s);
+            if (rows)
+              (this->*row_loop)(a, row_ranges + static_cast<std::size_t>(a) * 2 * kRows, s);
+            else
+              sum_fluid_pairs_once(a, nb + bu, b1 - bu, s);
             sum_solid_pairs(a, nb + b1, b2 - b1, solid_visc, s);
-            Accum& acc = accum_[a];
-            for (int d = 0; d < Dim; ++d) acc.acc[d] += s.acc[d];
-            acc.drho += s.drho;
-            acc.mu = std::max(acc.mu, s.mu);
+            for (int d = 0; d < Dim; ++d) acc_[d][a] += s.acc[d];
+            drho_acc_[a] += s.drho;
+            mu_acc_[a] = std::max(mu_acc_[a], s.mu);
             if (opt_.xsph)
               for (int d = 0; d < Dim; ++d) xsph_accum_[a * Dim + d] += s.xsph[d];
           } else if (dbc || kind == ParticleKind::Body) {
@@ -140,9 +160,8 @@ class FluidForces final : public ForceModel<Dim> {
 #pragma omp parallel for schedule(static, 256) reduction(max : max_acc, max_mu)
     for (int a = 0; a < n; ++a) {
       if (ps.kind[a] != ParticleKind::Fluid) continue;
-      const Accum& s = accum_[a];
       Vec<Dim> acc;
-      for (int d = 0; d < Dim; ++d) acc[d] = static_cast<Real>(s.acc[d]);
+      for (int d = 0; d < Dim; ++d) acc[d] = static_cast<Real>(acc_[d][a]);
       if constexpr (Viscosity::has_stress) {
         PairSums stress;
         const std::int64_t b0 = list.begin(a), b1 = list.split(a), b2 = list.end(a);
@@ -152,13 +171,13 @@ class FluidForces final : public ForceModel<Dim> {
       }
       acc += opt_.gravity;
       out.acceleration[a] = acc;
-      out.density_rate[a] = static_cast<Real>(s.drho);
+      out.density_rate[a] = static_cast<Real>(drho_acc_[a]);
       if (opt_.xsph) {
         for (int d = 0; d < Dim; ++d)
           out.xsph[a][d] = opt_.xsph_epsilon * static_cast<Real>(xsph_accum_[a * Dim + d]);
       }
       max_acc = std::max(max_acc, acc.norm());
-      max_mu = std::max(max_mu, opt_.h * static_cast<Real>(s.mu));
+      max_mu = std::max(max_mu, opt_.h * static_cast<Real>(mu_acc_[a]));
     }
     out.max_acceleration = max_acc;
     out.max_mu = max_mu;
@@ -172,15 +191,14 @@ class FluidForces final : public ForceModel<Dim> {
     T mu = T(0);       // max |v.r| / (r^2 + eta^2) over the pairs within the support
     T xsph[Dim] = {};  // XSPH sum (fluid neighbours)
   };
-  // What a fluid particle has gathered so far, in memory: its own pairs' sums
-  // and the shares its lower partners added to it.
-  struct Accum {
-    T acc[Dim] = {};
-    T drho = T(0);
-    T mu = T(0);
-  };
+  // The contiguous fluid-fluid loop, compiled for the instruction sets
+  // below and chosen once by what the CPU supports (sph/simd_dispatch.h).
+  using RowLoop = void (FluidForces::*)(int, const int*, PairSums&);
   // Blocks of the pair loop hold at least this many particles.
   static constexpr int kMinBlock = 512;
+  // The row loop reads and writes up to kPad - 1 indices past a range's end
+  // (whole vectors): the per-particle arrays carry kPad more entries.
+  static constexpr int kPad = 16;
 
   void prepare_pressures(ParticleSet<Dim>& ps, const NeighborList<Dim>& list) {
     const int n = static_cast<int>(ps.size());
@@ -197,15 +215,26 @@ class FluidForces final : public ForceModel<Dim> {
   void copy_pair_data(const ParticleSet<Dim>& ps) {
     const int n = static_cast<int>(ps.size());
     x_ = reinterpret_cast<const Real*>(ps.position.data());
-    for (int d = 0; d < Dim; ++d) vel_[d].resize(n);
-    rho_.resize(n), rho_dev_.resize(n), p_over_rho2_.resize(n), mass_.resize(n), volume_.resize(n);
+    // kPad entries more, finite (the row loop's masked lanes read them).
+    const int m = n + kPad;
+    for (int d = 0; d < Dim; ++d) vel_[d].resize(m), pos_[d].resize(m);
+    fluid_.resize(m), rho_.resize(m), rho_dev_.resize(m), p_over_rho2_.resize(m);
+    mass_.resize(m), volume_.resize(m);
     tensile_r_.resize(n);
     if (!opt_.body_tension) pressure_floor_.resize(n);
-    if constexpr (Diffusion::reads_pressure) local_.resize(n);
+    if constexpr (Diffusion::reads_pressure) local_.resize(m);
+    for (int i = n; i < m; ++i) {
+      for (int d = 0; d < Dim; ++d) vel_[d][i] = T(0), pos_[d][i] = 0.0;
+      fluid_[i] = T(0), rho_[i] = T(opt_.rho0), rho_dev_[i] = T(0), p_over_rho2_[i] = T(0);
+      mass_[i] = T(0), volume_[i] = T(0);
+      if constexpr (Diffusion::reads_pressure) local_[i] = T(1);
+    }
     const Real B = eos_.B();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
-      for (int d = 0; d < Dim; ++d) vel_[d][i] = T(ps.velocity[i][d]);
+      for (int d = 0; d < Dim; ++d)
+        vel_[d][i] = T(ps.velocity[i][d]), pos_[d][i] = ps.position[i][d];
+      fluid_[i] = T(ps.kind[i] == ParticleKind::Fluid ? 1 : 0);
       const Real rho = ps.density[i];
       const Real pr2 = ps.pressure[i] / (rho * rho);
       rho_[i] = T(rho);
@@ -331,7 +360,9 @@ class FluidForces final : public ForceModel<Dim> {
     for (int d = 0; d < Dim; ++d) vel[d] = vel_[d].data();
     const T *rho = rho_.data(), *rho_dev = rho_dev_.data(), *pr2 = p_over_rho2_.data();
     const T *mass = mass_.data(), *volume = volume_.data(), *tens = tensile_r_.data();
-    Accum* accum = accum_.data();
+    T* acc_b[Dim];
+    for (int d = 0; d < Dim; ++d) acc_b[d] = acc_[d].data();
+    T *drho_b = drho_acc_.data(), *mu_b = mu_acc_.data();
     T* xsph_accum = xsph_accum_.data();
     T acc0 = 0, acc1 = 0, acc2 = 0, drho = 0, mu = 0, xs0 = 0, xs1 = 0, xs2 = 0;
     for (std::int64_t k = 0; k < count; ++k) {
@@ -364,16 +395,15 @@ class FluidForces final : public ForceModel<Dim> {
       acc0 += mb * t[0];
       acc1 += mb * t[1];
       if constexpr (Dim == 3) acc2 += mb * t[2];
-      Accum& ab = accum[b];
-      for (int d = 0; d < Dim; ++d) ab.acc[d] -= mass_a * t[d];
+      for (int d = 0; d < Dim; ++d) acc_b[d][b] -= mass_a * t[d];
       const T vrF = vr * g.F;
       const T rho_ab = rho_dev_a - rho_dev[b];
       drho += mb * vrF + diff.rate(g, rho_ab, volume[b], g_dot_r, local_a, level_a);
-      ab.drho += mass_a * vrF + diff.rate(g, -rho_ab, volume_a, -g_dot_r,
-                                          reads_pressure ? local[b] : T(1), rho[b] * inv_rho0);
+      drho_b[b] += mass_a * vrF + diff.rate(g, -rho_ab, volume_a, -g_dot_r,
+                                            reads_pressure ? local[b] : T(1), rho[b] * inv_rho0);
       const T mu_ab = std::abs(vr) * g.inv_r2_eta2;
       mu = std::max(mu, mu_ab);
-      ab.mu = std::max(ab.mu, mu_ab);
+      mu_b[b] = std::max(mu_b[b], mu_ab);
       if (xsph) {
         const T w = T(2) * g.inv_rho_sum * kernel.template W<T>(rr);
         xs0 -= mb * w * v[0];
@@ -387,6 +417,167 @@ class FluidForces final : public ForceModel<Dim> {
     s.drho += drho;
     s.mu = std::max(s.mu, mu);
   }
+
+  // The fluid-fluid pairs of a with the particles of its row ranges
+  // rows[0, 2 kRows) (NeighborList::row_ranges()), each pair once: the same
+  // terms as sum_fluid_pairs_once (no XSPH, no tensile term), but b runs
+  // over contiguous indices, so every value is a unit-stride load and every
+  // partner share a unit-stride update, and the loop is vectorised. Pairs
+  // with a solid or beyond the support are evaluated and multiplied by 0
+  // (keep): their values are finite, so they add exactly 0.
+  template <int W>
+  [[gnu::always_inline]] inline void rows_body(int a, const int* rows, PairSums& s) {
+    constexpr int kRows = NeighborList<Dim>::kRowsPerParticle;
+    Real xa[Dim];
+    T va[Dim], gravity[Dim];
+    const Real* px[Dim];
+    const T* vel[Dim];
+    T* acc_b[Dim];
+    for (int d = 0; d < Dim; ++d) {
+      xa[d] = pos_[d][a];
+      va[d] = vel_[d][a];
+      gravity[d] = T(opt_.gravity[d]);
+      px[d] = pos_[d].data();
+      vel[d] = vel_[d].data();
+      acc_b[d] = acc_[d].data();
+    }
+    const T pr2_a = p_over_rho2_[a], rho_a = rho_[a], rho_dev_a = rho_dev_[a];
+    const T mass_a = mass_[a], volume_a = volume_[a];
+    constexpr bool reads_pressure = Diffusion::reads_pressure;
+    const T* local = reads_pressure ? local_.data() : fluid_.data();  // unread without it
+    const T local_a = reads_pressure ? local[a] : T(1), inv_rho0 = T(1.0 / opt_.rho0);
+    const T level_a = rho_a * inv_rho0;
+    const T eta2 = T(eta2_), support2 = T(support2_);
+    const Kernel kernel = kernel_;
+    const Diffusion diff = diff_;
+    const LocalCopy<Viscosity> visc(visc_);
+    const T *rho = rho_.data(), *rho_dev = rho_dev_.data(), *pr2 = p_over_rho2_.data();
+    const T *mass = mass_.data(), *volume = volume_.data(), *fluid = fluid_.data();
+    T *drho_b = drho_acc_.data(), *mu_b = mu_acc_.data();
+    // One accumulator per lane, summed once per particle at the end (a tree,
+    // in a fixed order): an omp simd reduction would sum its lanes one by
+    // one after every range, which cost a fifth of the loop.
+    alignas(64) T lane_acc[3][W] = {}, lane_drho[W] = {}, lane_mu[W] = {};
+    for (int k = 0; k < kRows; ++k) {
+      const int b0 = rows[2 * k], b1 = rows[2 * k + 1];
+      if (b0 >= b1) break;
+      // Whole vectors of W lanes: the lanes past b1 (at most W - 1, into the
+      // arrays' padding or particles above) are masked off by keep; without
+      // this, ranges of 10-30 particles would run mostly in a scalar
+      // remainder loop.
+      for (int base = b0; base < b1; base += W) {
+#pragma omp simd
+        for (int l = 0; l < W; ++l) {
+          const int b = base + l;
+          T r[Dim], v[Dim];
+          T r2 = 0, vr = 0, g_dot_r = 0;
+          for (int d = 0; d < Dim; ++d) {
+            r[d] = T(xa[d] - px[d][b]);
+            v[d] = va[d] - vel[d][b];
+            r2 += r[d] * r[d];
+            vr += v[d] * r[d];
+            g_dot_r += gravity[d] * r[d];
+          }
+          // Products, not && (a branch the vectoriser cannot convert).
+          const T keep = fluid[b] * T(b < b1) * T(r2 < support2);
+          const T rr = std::sqrt(r2);
+          const PairScalars<T> g = pair_scalars(kernel, r2, rr, vr, rho_a + rho[b], eta2);
+          const T pterm = pr2_a + pr2[b] + visc.get().pressure_like(g);
+          const T radial = -pterm * g.F * keep;
+          const T along_v = visc.get().velocity_coeff(g) * keep;
+          const T mb = mass[b];
+          for (int d = 0; d < Dim; ++d) {
+            const T t = radial * r[d] + along_v * v[d];
+            lane_acc[d][l] += mb * t;
+            acc_b[d][b] -= mass_a * t;
+          }
+          const T vrF = vr * g.F * keep;
+          const T rho_ab = rho_dev_a - rho_dev[b];
+          lane_drho[l] +=
+              mb * vrF + keep * diff.rate(g, rho_ab, volume[b], g_dot_r, local_a, level_a);
+          drho_b[b] +=
+              mass_a * vrF + keep * diff.rate(g, -rho_ab, volume_a, -g_dot_r,
+                                              reads_pressure ? local[b] : T(1), rho[b] * inv_rho0);
+          const T mu_ab = std::abs(vr) * g.inv_r2_eta2 * keep;
+          const T mu_l = lane_mu[l];  // values, not std::max's reference (a gather)
+          lane_mu[l] = mu_l < mu_ab ? mu_ab : mu_l;
+          const T mu_b_old = mu_b[b];
+          mu_b[b] = mu_b_old < mu_ab ? mu_ab : mu_b_old;
+        }
+      }
+    }
+    const T acc[3] = {LaneTree<W>::sum(lane_acc[0]), LaneTree<W>::sum(lane_acc[1]),
+                      Dim == 3 ? LaneTree<W>::sum(lane_acc[2]) : T(0)};
+    const T drho = LaneTree<W>::sum(lane_drho), mu = LaneTree<W>::max(lane_mu);
+    for (int d = 0; d < Dim; ++d) s.acc[d] += acc[d];
+    s.drho += drho;
+    s.mu = std::max(s.mu, mu);
+  }
+  // The lanes of one vector: 16, 32 and 64 bytes.
+  void rows_generic(int a, const int* rows, PairSums& s) {
+    rows_body<16 / sizeof(T)>(a, rows, s);
+  }
+#if FLOATSPH_X86_SIMD
+  FLOATSPH_TARGET_AVX2 void rows_avx2(int a, const int* rows, PairSums& s) {
+    rows_body<32 / sizeof(T)>(a, rows, s);
+  }
+  FLOATSPH_TARGET_AVX512 void rows_avx512(int a, const int* rows, PairSums& s) {
+    rows_body<64 / sizeof(T)>(a, rows, s);
+  }
+#endif
+  // The row loop for this precision and CPU, or none (the list loop).
+  static RowLoop select_row_loop() {
+    if constexpr (std::is_same_v<T, float>) {
+      switch (pair_loop_isa()) {
+#if FLOATSPH_X86_SIMD
+        case PairLoopIsa::Avx512:
+          return &FluidForces::rows_avx512;
+        case PairLoopIsa::Avx2:
+          return &FluidForces::rows_avx2;
+#endif
+        case PairLoopIsa::Generic:
+          return pair_loop_generic_rows() ? &FluidForces::rows_generic : nullptr;
+        default:
+          return nullptr;
+      }
+    } else {
+      return nullptr;
+    }
+  }
+
+  // The sum (or max) of W lanes as a tree of vector halves, in a fixed
+  // order: upper half onto lower, down to one lane (GCC vector extensions,
+  // so that each level is one vector instruction in any instruction set).
+  template <int W>
+  struct LaneTree {
+    typedef T Vec __attribute__((vector_size(W * sizeof(T))));
+    typedef T Half __attribute__((vector_size(W / 2 * sizeof(T))));
+    static void halves(const T* lanes, Half& lo, Half& hi) {
+      std::memcpy(&lo, lanes, sizeof(Half));
+      std::memcpy(&hi, lanes + W / 2, sizeof(Half));
+    }
+    [[gnu::always_inline]] static T sum(const T* lanes) {
+      Half lo, hi;
+      halves(lanes, lo, hi);
+      lo += hi;
+      T next[W / 2];
+      std::memcpy(next, &lo, sizeof(Half));
+      return LaneTree<W / 2>::sum(next);
+    }
+    [[gnu::always_inline]] static T max(const T* lanes) {
+      Half lo, hi;
+      halves(lanes, lo, hi);
+      lo = lo < hi ? hi : lo;
+      T next[W / 2];
+      std::memcpy(next, &lo, sizeof(Half));
+      return LaneTree<W / 2>::max(next);
+    }
+  };
+  template <int W>
+  requires(W == 1) struct LaneTree<W> {
+    static T sum(const T* lanes) { return lanes[0]; }
+    static T max(const T* lanes) { return lanes[0]; }
+  };
 
   // The scalars every term of one pair shares; one division gives both
   // reciprocals.
@@ -422,9 +613,12 @@ class FluidForces final : public ForceModel<Dim> {
   TaitEquationOfState eos_;
   Real eta2_ = 0.0, inv_w_dp_ = 1.0, support2_ = 0.0, viscous_dt_limit_ = 0.0;
   const Real* x_ = nullptr;
-  std::vector<T> vel_[Dim];
+  std::vector<T> vel_[Dim], fluid_;  // fluid_: 1 for a fluid particle, else 0
+  std::vector<Real> pos_[Dim];       // positions, one array per axis (the row loop)
   std::vector<T> rho_, rho_dev_, p_over_rho2_, mass_, volume_, tensile_r_, local_, pressure_floor_;
-  std::vector<Accum> accum_;
+  // What each fluid particle has gathered so far: its own pairs' sums and
+  // the shares its lower partners added to it.
+  std::vector<T> acc_[Dim], drho_acc_, mu_acc_;
   std::vector<T> xsph_accum_;  // Dim per particle
 };
 

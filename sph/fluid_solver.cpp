@@ -74,13 +74,18 @@ Real FluidSolver<Dim>::stable_dt() const {
 
 template <int Dim>
 Real FluidSolver<Dim>::step(Real dt_cap) {
+  const bool rows = forces_->uses_row_ranges();
+  list_.set_row_ranges(rows);
   // A stale list is rebuilt at the step's start, after re-sorting the
-  // particles by cell so that a particle's neighbours lie close in memory.
-  if (list_.stale(ps_.position)) {
+  // particles by cell so that a particle's neighbours lie close in memory;
+  // so is one rebuilt mid-step (in place, unsorted: it has no row ranges,
+  // and the pair loop would run on the slower list loop until it went stale).
+  if (list_.stale(ps_.position) || (rows && !list_.has_row_ranges())) {
     const double t0 = omp_get_wtime();
     guard_.check(ps_, t_, steps_);  // no NaN or runaway particle sizes the grid
-    grid_.build(ps_.position);
-    ps_.permute(grid_.sorted_order());
+    // Sorted by the list's own cells, so that the list gets row ranges (the
+    // contiguous pair loop of sph/fluid_forces.h).
+    ps_.permute(list_.sort_order(ps_.position, 2.0 * opt_.h, opt_.neighbor_skin * 2.0 * opt_.h));
     build_list();
     timings_.neighbor_search += omp_get_wtime() - t0;
   }

@@ -41,6 +41,9 @@ class ForceModel {
   // stresses, the surface samples' pressures): when not, the solver builds no
   // grid for it.
   virtual bool uses_grid(const SurfaceSamples<Dim>& samples) const = 0;
+  // True when the pair loop reads the neighbour list's row ranges (so the
+  // solver keeps the particles in the list's cell order; NeighborList).
+  virtual bool uses_row_ranges() const { return false; }
   virtual const char* description() const = 0;
   // The kernel and viscosity model this instantiation was built for.
   virtual KernelType kernel() const = 0;

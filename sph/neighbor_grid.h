@@ -119,6 +119,40 @@ class NeighborGrid {
     }
   }
 
+  // For points stored in cell order (sorted_order() is the identity): calls
+  // fn(begin, end) for each contiguous range of indices above i in the rows
+  // of cells around i, which together hold every j > i in the neighbouring
+  // cells, each once. The same row from i + 1, then the rows that follow it
+  // in the order (in 2D the next row; in 3D the next row of i's plane and
+  // the three rows of the next plane).
+  template <class Fn>
+  void for_each_upper_row(int i, const Vec<Dim>& p, Fn&& fn) const {
+    int c[Dim];
+    for (int d = 0; d < Dim; ++d) {
+      c[d] = static_cast<int>(std::floor((p[d] - lo_[d]) * inv_cell_));
+      c[d] = std::clamp(c[d], 0, dims_[d] - 1);
+    }
+    const int row = axis_[0], u = axis_[1];
+    const int x0 = std::max(c[row] - 1, 0), x1 = std::min(c[row] + 1, dims_[row] - 1);
+    auto row_range = [&](std::int64_t row_base, std::int64_t from) {
+      const std::int64_t b = std::max(cell_start_[row_base + x0], from);
+      const std::int64_t e = cell_start_[row_base + x1 + 1];
+      if (b < e) fn(static_cast<int>(b), static_cast<int>(e));
+    };
+    std::int64_t base = 0;
+    for (int d = 1; d < Dim; ++d) base += c[axis_[d]] * stride_[axis_[d]];
+    row_range(base, i + 1);
+    if (c[u] + 1 < dims_[u]) row_range(base + stride_[u], 0);
+    if constexpr (Dim == 3) {
+      const int w = axis_[2];
+      if (c[w] + 1 < dims_[w]) {
+        const std::int64_t plane = base - c[u] * stride_[u] + stride_[w];
+        for (int y = std::max(c[u] - 1, 0); y <= std::min(c[u] + 1, dims_[u] - 1); ++y)
+          row_range(plane + y * stride_[u], 0);
+      }
+    }
+  }
+
  private:
   // Refuses (GridTooLarge) a bounding box [lo_, hi] that is not finite or
   // needs more than kMinCellLimit + kCellsPerParticle n cells, before

@@ -76,6 +76,44 @@ void NeighborList<Dim>::build(const std::vector<Vec<Dim>>& x, const std::vector<
     if (kind[a] != ParticleKind::Fluid) continue;
     for (std::int64_t k = split_[a]; k < offset_[a + 1]; ++k) neighbors_[fill[neighbors_[k]]++] = a;
   }
+  build_row_ranges(x, kind);
+}
+
+template <int Dim>
+void NeighborList<Dim>::build_row_ranges(const std::vector<Vec<Dim>>& x,
+                                         const std::vector<ParticleKind>& kind) {
+  const int n = static_cast<int>(x.size());
+  const std::vector<int>& order = grid_.sorted_order();
+  bool sorted = want_rows_;
+  for (int i = 0; i < n && sorted; ++i) sorted = order[i] == i;
+  has_rows_ = sorted;
+  row_span_ = 0;
+  if (!sorted) {
+    rows_.clear();
+    return;
+  }
+  rows_.assign(static_cast<std::size_t>(n) * kRowsPerParticle * 2, 0);
+  int span = 0;
+#pragma omp parallel for schedule(static, 256) reduction(max : span)
+  for (int a = 0; a < n; ++a) {
+    int* r = rows_.data() + static_cast<std::size_t>(a) * kRowsPerParticle * 2;
+    for (int k = 0; k < kRowsPerParticle; ++k) r[2 * k] = r[2 * k + 1] = a + 1;
+    if (kind[a] != ParticleKind::Fluid) continue;
+    int k = 0;
+    grid_.for_each_upper_row(a, x[a], [&](int b, int e) {
+      r[2 * k] = b, r[2 * k + 1] = e, ++k;
+      span = std::max(span, e - 1 - a);
+    });
+  }
+  row_span_ = span;
+}
+
+template <int Dim>
+std::vector<int> NeighborList<Dim>::sort_order(const std::vector<Vec<Dim>>& x, Real radius,
+                                               Real skin) {
+  grid_.set_radius(radius + skin);
+  grid_.build(x);
+  return grid_.sorted_order();
 }
 
 template <int Dim>
@@ -91,7 +129,7 @@ bool NeighborList<Dim>::stale(const std::vector<Vec<Dim>>& x) const {
 
 template <int Dim>
 std::size_t NeighborList<Dim>::bytes() const {
-  return neighbors_.capacity() * sizeof(int) +
+  return (neighbors_.capacity() + rows_.capacity()) * sizeof(int) +
          (offset_.capacity() + split_.capacity() + upper_.capacity()) * sizeof(std::int64_t) +
          built_at_.capacity() * sizeof(Vec<Dim>);
 }

@@ -53,6 +53,28 @@ class NeighborList {
   int upper_span() const { return upper_span_; }
   std::int64_t end(int a) const { return offset_[a + 1]; }
   const int* neighbors() const { return neighbors_.data(); }
+
+  // Row ranges: when the particles were built in the list's own cell order
+  // (sort_order() applied before build()), each fluid particle a also gets
+  // the contiguous index ranges above a of the rows of cells around it
+  // (NeighborGrid::for_each_upper_row): every pair (a, b > a) within the
+  // support is in one of them, with the solids and the far particles of
+  // those cells too. A pair loop can then read b's values contiguously,
+  // without the list's indices (sph/fluid_forces.h). Ranges of a:
+  // row_ranges() + kRowsPerParticle * 2 * a, kRowsPerParticle [begin, end)
+  // pairs, empty ones (begin == end) last.
+  static constexpr int kRowsPerParticle = Dim == 2 ? 2 : 5;
+  bool has_row_ranges() const { return has_rows_; }
+  // Whether build() makes row ranges (default true; off, it skips the work).
+  void set_row_ranges(bool on) { want_rows_ = on; }
+  const int* row_ranges() const { return rows_.data(); }
+  // The largest end - 1 - a over the row ranges: a partner of a lies at most
+  // row_span() indices above it.
+  int row_span() const { return row_span_; }
+  // The order (a permutation, as NeighborGrid::sorted_order()) that sorts
+  // the positions x by the cells build() will bin them in, so that the list
+  // built after applying it has row ranges.
+  std::vector<int> sort_order(const std::vector<Vec<Dim>>& x, Real radius, Real skin);
   std::size_t pair_count() const { return neighbors_.size(); }
   std::size_t size() const { return built_at_.size(); }
 
@@ -65,12 +87,17 @@ class NeighborList {
   std::size_t bytes() const;
 
  private:
+  void build_row_ranges(const std::vector<Vec<Dim>>& x, const std::vector<ParticleKind>& kind);
+
   NeighborGrid<Dim> grid_;
   Real radius_ = 0.0, skin_ = 0.0;
   std::vector<Vec<Dim>> built_at_;
   std::vector<std::int64_t> offset_, split_, upper_;
   int upper_span_ = 0;
   std::vector<int> neighbors_;
+  bool has_rows_ = false, want_rows_ = true;
+  int row_span_ = 0;
+  std::vector<int> rows_;
 };
 
 }  // namespace floatsph

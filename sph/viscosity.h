@@ -81,7 +81,11 @@ struct ArtificialViscosity : ViscosityDefaults {
   // min, not a select: a branch on the sign of v.r mispredicts half the time.
   template <class T>
   T pressure_like(const PairScalars<T>& g) const {
-    return T(-2 * alpha_c_h) * std::min(g.vr, T(0)) * g.inv_r2_eta2 * g.inv_rho_sum;
+    // A min of values, not std::min's reference (which the vectoriser
+    // reads as a gather from the pair's scalars).
+    const T vr = g.vr;
+    const T approaching = vr < T(0) ? vr : T(0);
+    return T(-2 * alpha_c_h) * approaching * g.inv_r2_eta2 * g.inv_rho_sum;
   }
 };
 
