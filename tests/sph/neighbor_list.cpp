@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 #include <set>
 #include <vector>
@@ -154,6 +155,58 @@ TEST(NeighborList, RebuildRuleNeverMissesAPair) {
 
 // A stale() that the largest displacement decides: just below half the skin
 // the list holds, at half the skin it is stale.
+// Row ranges (particles sorted by the list's own cells first): every pair
+// (a fluid, b > a) within the radius after moves of up to 0.49 of the half
+// skin lies in exactly one of a's ranges, and every range lies above a and
+// within row_span(); unsorted particles get none.
+template <int Dim>
+void expect_row_ranges_cover(int n, unsigned seed) {
+  Cloud<Dim> c = random_cloud<Dim>(n, seed);
+  const Real radius = 0.06, skin = 0.012;
+  NeighborList<Dim> list;
+  list.build(c.x, c.kind, radius, skin);
+  EXPECT_FALSE(list.has_row_ranges()) << "random order";
+  const std::vector<int> order = list.sort_order(c.x, radius, skin);
+  Cloud<Dim> s;
+  for (int i : order) s.x.push_back(c.x[i]), s.kind.push_back(c.kind[i]);
+  list.build(s.x, s.kind, radius, skin);
+  ASSERT_TRUE(list.has_row_ranges());
+  std::mt19937_64 rng(seed + 7);
+  std::uniform_real_distribution<Real> u(-1.0, 1.0);
+  for (auto& p : s.x) {
+    Vec<Dim> dx;
+    for (int d = 0; d < Dim; ++d) dx[d] = u(rng);
+    p += 0.49 * 0.5 * skin * dx.normalized();
+  }
+  ASSERT_FALSE(list.stale(s.x));
+  constexpr int kRows = NeighborList<Dim>::kRowsPerParticle;
+  long pairs = 0, tested = 0;
+  for (int a = 0; a < n; ++a) {
+    if (s.kind[a] != ParticleKind::Fluid) continue;
+    const int* r = list.row_ranges() + static_cast<std::size_t>(a) * 2 * kRows;
+    std::vector<int> hits(n, 0);
+    for (int k = 0; k < kRows; ++k) {
+      ASSERT_LE(r[2 * k], r[2 * k + 1]);
+      if (r[2 * k] == r[2 * k + 1]) continue;
+      EXPECT_GT(r[2 * k], a);
+      EXPECT_LE(r[2 * k + 1] - 1 - a, list.row_span());
+      for (int b = r[2 * k]; b < r[2 * k + 1]; ++b) ++hits[b], ++tested;
+    }
+    for (int b = a + 1; b < n; ++b) {
+      EXPECT_LE(hits[b], 1) << "pair " << a << "-" << b << " in two ranges";
+      if ((s.x[a] - s.x[b]).squaredNorm() >= radius * radius) continue;
+      ++pairs;
+      EXPECT_EQ(hits[b], 1) << "pair " << a << "-" << b << " missing from the rows";
+    }
+  }
+  EXPECT_GT(pairs, 10 * n / 8);
+  std::printf("[ measured ] %dD: %ld pairs within the radius, %ld tested by the rows (%.1f%%)\n",
+              Dim, pairs, tested, 100.0 * pairs / tested);
+}
+
+TEST(NeighborList, RowRangesHoldEveryUpperPair2d) { expect_row_ranges_cover<2>(3000, 21); }
+TEST(NeighborList, RowRangesHoldEveryUpperPair3d) { expect_row_ranges_cover<3>(6000, 22); }
+
 TEST(NeighborList, StaleAtHalfTheSkin) {
   Cloud<2> c = random_cloud<2>(200, 5);
   NeighborList<2> list;

@@ -12,6 +12,7 @@
 
 #include "sph/kernels.h"
 #include "sph/neighbor_list.h"
+#include "sph/simd_dispatch.h"
 #include "tests/sph/sph_test_util.h"
 
 namespace floatsph {
@@ -245,6 +246,144 @@ TEST(PairLoop, SameBitsForAnyThreadCount2D) {
 TEST(PairLoop, SameBitsForAnyThreadCount3D) {
   expect_same_for_any_thread_count<3>();
 }
+
+// The row loop (single precision, particles in the list's cell order, the
+// fluid-fluid pairs read from the rows of cells; sph/fluid_forces.h) for
+// every instruction set this CPU has: against the brute-force gather in
+// double and against the list loop in float, on a list built before the
+// particles moved by up to 0.45 of the half skin (so every pair that comes
+// within the support after the build must still be found).
+template <int Dim>
+struct RowCase {
+  SchemeOptions<Dim> o;
+  ParticleSet<Dim> ps;
+  NeighborList<Dim> list;
+};
+
+template <int Dim>
+RowCase<Dim> row_case(int per_side, unsigned seed) {
+  RowCase<Dim> c{pair_options<Dim>(DiffusionType::Fourtakas, false, false),
+                 mixed_cloud<Dim>(per_side, 0.01, seed), {}};
+  c.o.precision = Precision::Single;
+  const Real skin = 0.2 * c.o.h;
+  c.ps.permute(c.list.sort_order(c.ps.position, 2.0 * c.o.h, skin));
+  c.list.build(c.ps.position, c.ps.kind, 2.0 * c.o.h, skin);
+  std::mt19937_64 rng(seed + 1);
+  std::uniform_real_distribution<Real> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < c.ps.size(); ++i) {
+    Vec<Dim> dx;
+    for (int d = 0; d < Dim; ++d) dx[d] = u(rng);
+    c.ps.position[i] += 0.45 * 0.5 * skin * dx.normalized();
+  }
+  EXPECT_FALSE(c.list.stale(c.ps.position));
+  EXPECT_TRUE(c.list.has_row_ranges());
+  return c;
+}
+
+template <int Dim>
+Derivatives<Dim> on_list(const SchemeOptions<Dim>& o, ParticleSet<Dim>& ps,
+                         const NeighborList<Dim>& list, bool* used_rows = nullptr) {
+  auto model = make_force_model(o);
+  if (used_rows) *used_rows = model->uses_row_ranges();
+  NeighborGrid<Dim> grid(2.0 * o.h);
+  grid.build(ps.position);
+  Derivatives<Dim> d;
+  model->compute(ps, grid, list, SurfaceSamples<Dim>{}, d);
+  return d;
+}
+
+struct Relative {
+  double acc = 0.0, drho = 0.0, force = 0.0;
+};
+template <int Dim>
+Relative difference(const Derivatives<Dim>& got, const Derivatives<Dim>& ref) {
+  const std::size_t n = ref.acceleration.size();
+  Real acc_scale = largest<Dim>(ref.acceleration), force_scale = largest<Dim>(ref.boundary_force);
+  Real drho_scale = 0.0;
+  for (std::size_t i = 0; i < n; ++i) drho_scale = std::max(drho_scale, std::abs(ref.density_rate[i]));
+  Relative e;
+  for (std::size_t i = 0; i < n; ++i) {
+    e.acc = std::max(e.acc, (got.acceleration[i] - ref.acceleration[i]).norm() / acc_scale);
+    e.drho = std::max(e.drho, std::abs(got.density_rate[i] - ref.density_rate[i]) / drho_scale);
+    e.force = std::max(e.force, (got.boundary_force[i] - ref.boundary_force[i]).norm() / force_scale);
+  }
+  return e;
+}
+
+// The instruction sets to try: the generic one with the row loop switched on
+// (it runs the list loop otherwise), and each vector set this CPU has.
+std::vector<PairLoopIsa> row_loop_sets() {
+  std::vector<PairLoopIsa> sets{PairLoopIsa::Generic};
+  if (best_pair_loop_isa() >= PairLoopIsa::Avx2) sets.push_back(PairLoopIsa::Avx2);
+  if (best_pair_loop_isa() >= PairLoopIsa::Avx512) sets.push_back(PairLoopIsa::Avx512);
+  return sets;
+}
+
+template <int Dim>
+void expect_row_loop_matches() {
+  RowCase<Dim> c = row_case<Dim>(Dim == 2 ? 24 : 10, 5);
+  const Derivatives<Dim> ref = brute_force(c.o, c.ps);
+  const PairLoopIsa before = pair_loop_isa();
+  // The list loop in float: what single precision costs, the yardstick.
+  set_pair_loop_isa(PairLoopIsa::Generic);
+  set_pair_loop_generic_rows(false);
+  bool rows = true;
+  const Relative list_error = difference<Dim>(on_list(c.o, c.ps, c.list, &rows), ref);
+  EXPECT_FALSE(rows);
+  for (PairLoopIsa isa : row_loop_sets()) {
+    set_pair_loop_isa(isa);
+    set_pair_loop_generic_rows(true);
+    const Derivatives<Dim> got = on_list(c.o, c.ps, c.list, &rows);
+    EXPECT_TRUE(rows) << pair_loop_isa_name(isa);
+    const Relative e = difference<Dim>(got, ref);
+    std::printf(
+        "[ measured ] %dD row loop (%s), %zu particles: largest difference from brute force, "
+        "relative: acceleration %.2e, density rate %.2e, body force %.2e (the list loop in "
+        "float: %.2e, %.2e, %.2e)\n",
+        Dim, pair_loop_isa_name(isa), c.ps.size(), e.acc, e.drho, e.force, list_error.acc,
+        list_error.drho, list_error.force);
+    // Float rounding, no missed or doubled pair (one pair is ~1e-2 of the scale).
+    EXPECT_LT(e.acc, 1e-5) << pair_loop_isa_name(isa);
+    EXPECT_LT(e.drho, 1e-5) << pair_loop_isa_name(isa);
+    EXPECT_LT(e.force, 1e-5) << pair_loop_isa_name(isa);
+    EXPECT_LT(e.acc, 4.0 * list_error.acc + 1e-7) << pair_loop_isa_name(isa);
+  }
+  set_pair_loop_isa(before);
+  set_pair_loop_generic_rows(false);
+}
+
+TEST(PairLoop, RowLoopEqualsBruteForce2D) { expect_row_loop_matches<2>(); }
+TEST(PairLoop, RowLoopEqualsBruteForce3D) { expect_row_loop_matches<3>(); }
+
+template <int Dim>
+void expect_row_loop_same_bits() {
+  RowCase<Dim> c = row_case<Dim>(Dim == 2 ? 90 : 26, 9);
+  const int before = omp_get_max_threads();
+  const PairLoopIsa isa_before = pair_loop_isa();
+  for (PairLoopIsa isa : row_loop_sets()) {
+    set_pair_loop_isa(isa);
+    set_pair_loop_generic_rows(true);
+    omp_set_num_threads(1);
+    const Derivatives<Dim> one = on_list(c.o, c.ps, c.list);
+    for (int threads : {2, 3}) {
+      omp_set_num_threads(threads);
+      const Derivatives<Dim> many = on_list(c.o, c.ps, c.list);
+      for (std::size_t i = 0; i < c.ps.size(); ++i) {
+        ASSERT_EQ(many.acceleration[i], one.acceleration[i]) << threads << " threads, " << i;
+        ASSERT_EQ(many.density_rate[i], one.density_rate[i]) << threads << " threads, " << i;
+        ASSERT_EQ(many.boundary_force[i], one.boundary_force[i]) << threads << " threads";
+      }
+      EXPECT_EQ(many.max_mu, one.max_mu);
+    }
+  }
+  omp_set_num_threads(before);
+  set_pair_loop_isa(isa_before);
+  set_pair_loop_generic_rows(false);
+  EXPECT_GT(c.ps.size(), 8000u);
+}
+
+TEST(PairLoop, RowLoopSameBitsForAnyThreadCount2D) { expect_row_loop_same_bits<2>(); }
+TEST(PairLoop, RowLoopSameBitsForAnyThreadCount3D) { expect_row_loop_same_bits<3>(); }
 
 }  // namespace
 }  // namespace floatsph
