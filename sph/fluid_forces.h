@@ -329,27 +329,71 @@ class FluidForces final : public ForceModel<Dim> {
     s.mu = std::max(s.mu, mu);
   }
 
+  // The values of a fluid particle a that its fluid-fluid pairs read.
+  struct FluidA {
+    Real x[Dim];
+    T v[Dim], gravity[Dim];
+    T pr2, rho, rho_dev, mass, volume;
+    T local, level;  // Fourtakas' B/(B + p_a) and rho_a/rho0 (the Tait law)
+  };
+  FluidA fluid_a(int a) const {
+    FluidA A;
+    for (int d = 0; d < Dim; ++d) {
+      A.x[d] = pos_[d][a];
+      A.v[d] = vel_[d][a];
+      A.gravity[d] = T(opt_.gravity[d]);
+    }
+    A.pr2 = p_over_rho2_[a], A.rho = rho_[a], A.rho_dev = rho_dev_[a];
+    A.mass = mass_[a], A.volume = volume_[a];
+    A.local = Diffusion::reads_pressure ? local_[a] : T(1);
+    A.level = A.rho * T(1.0 / opt_.rho0);
+    return A;
+  }
+  // One fluid-fluid pair's terms, shared by the list loop and the row loop.
+  // t: a's acceleration per unit mass of b (a adds m_b t, b adds -m_a t);
+  // drho_a, drho_b: what each adds to its density rate; mu: |v.r|/(r^2 +
+  // eta^2). keep (1, or 0 for a masked lane of the row loop) multiplies
+  // every term; extra_pterm is added to p_a/rho_a^2 + p_b/rho_b^2 (the
+  // tensile term, 0 in the row loop).
+  struct FluidPair {
+    T t[Dim];
+    T drho_a, drho_b, mu;
+  };
+  // r_ab or v_ab, passed by value: an array's address taken inside the row
+  // loop's omp simd body makes GCC keep it per lane in memory, unvectorised.
+  struct Components {
+    T c[Dim];
+  };
+  [[gnu::always_inline]] static FluidPair fluid_pair(const Viscosity& visc, const Diffusion& diff,
+                                                     const FluidA& A, const PairScalars<T>& g,
+                                                     Components r, Components v, T g_dot_r, T pr2_b,
+                                                     T rho_b, T rho_dev_b, T mass_b, T volume_b,
+                                                     T local_b, T inv_rho0, T keep, T extra_pterm) {
+    FluidPair f;
+    const T pterm = A.pr2 + pr2_b + visc.pressure_like(g) + extra_pterm;
+    const T radial = -pterm * g.F * keep;
+    const T along_v = visc.velocity_coeff(g) * keep;
+    for (int d = 0; d < Dim; ++d) f.t[d] = radial * r.c[d] + along_v * v.c[d];
+    const T vrF = g.vr * g.F * keep;
+    const T rho_ab = A.rho_dev - rho_dev_b;
+    f.drho_a = mass_b * vrF + keep * diff.rate(g, rho_ab, volume_b, g_dot_r, A.local, A.level);
+    f.drho_b =
+        A.mass * vrF + keep * diff.rate(g, -rho_ab, A.volume, -g_dot_r, local_b, rho_b * inv_rho0);
+    f.mu = std::abs(g.vr) * g.inv_r2_eta2 * keep;
+    return f;
+  }
+
   // The fluid-fluid pairs of a with its upper neighbours nb[0, count), each
   // evaluated once: a's share is summed into s, the partner b's share (the
   // same per-unit-mass term with the opposite sign, times m_a) is added to
   // accum_[b]. Both shares are what the gather from each side would add.
   void sum_fluid_pairs_once(int a, const int* nb, std::int64_t count, PairSums& s) {
     const Real* x = x_;
-    Real xa[Dim];
-    T va[Dim], gravity[Dim];
-    for (int d = 0; d < Dim; ++d) {
-      xa[d] = x[a * Dim + d];
-      va[d] = vel_[d][a];
-      gravity[d] = T(opt_.gravity[d]);
-    }
-    const T pr2_a = p_over_rho2_[a], rho_a = rho_[a], rho_dev_a = rho_dev_[a];
-    const T tensile_a = tensile_r_[a], mass_a = mass_[a], volume_a = volume_[a];
-    // Fourtakas' hydrostatic term about each particle's pressure: B/(B + p)
-    // and (1 + p/B)^(1/gamma) = rho/rho0 (the Tait law).
+    const FluidA A = fluid_a(a);
+    const T tensile_a = tensile_r_[a];
     constexpr bool reads_pressure = Diffusion::reads_pressure;
     const T* local = local_.data();
-    const T local_a = reads_pressure ? local[a] : T(1), inv_rho0 = T(1.0 / opt_.rho0);
-    const T level_a = rho_a * inv_rho0;
+    const T inv_rho0 = T(1.0 / opt_.rho0);
     const T eta2 = T(eta2_), support2 = T(support2_), inv_w_dp = T(inv_w_dp_);
     const bool tensile = opt_.tensile_correction;
     const bool xsph = opt_.xsph;
@@ -367,49 +411,44 @@ class FluidForces final : public ForceModel<Dim> {
     T acc0 = 0, acc1 = 0, acc2 = 0, drho = 0, mu = 0, xs0 = 0, xs1 = 0, xs2 = 0;
     for (std::int64_t k = 0; k < count; ++k) {
       const int b = nb[k];
-      T r[Dim], v[Dim];
+      Components r, v;
       T r2 = 0, vr = 0, g_dot_r = 0;
       for (int d = 0; d < Dim; ++d) {
-        r[d] = T(xa[d] - x[b * Dim + d]);
-        v[d] = va[d] - vel[d][b];
-        r2 += r[d] * r[d];
-        vr += v[d] * r[d];
-        g_dot_r += gravity[d] * r[d];
+        r.c[d] = T(A.x[d] - x[b * Dim + d]);
+        v.c[d] = A.v[d] - vel[d][b];
+        r2 += r.c[d] * r.c[d];
+        vr += v.c[d] * r.c[d];
+        g_dot_r += A.gravity[d] * r.c[d];
       }
       // The skin's pairs (beyond the support) would add exactly 0: skipped
       // (measured faster than evaluating them branch-free).
       if (!(r2 < support2)) continue;
       const T rr = std::sqrt(r2);
-      const PairScalars<T> g = pair_scalars(kernel, r2, rr, vr, rho_a + rho[b], eta2);
-      T pterm = pr2_a + pr2[b] + visc.get().pressure_like(g);
+      const PairScalars<T> g = pair_scalars(kernel, r2, rr, vr, A.rho + rho[b], eta2);
+      T tensile_term = T(0);
       if (tensile) {
         const T f = kernel.template W<T>(rr) * inv_w_dp;
         const T f2 = f * f;
-        pterm += (tensile_a + tens[b]) * f2 * f2;
+        tensile_term = (tensile_a + tens[b]) * f2 * f2;
       }
-      const T radial = -pterm * g.F;
-      const T along_v = visc.get().velocity_coeff(g);
-      T t[Dim];
-      for (int d = 0; d < Dim; ++d) t[d] = radial * r[d] + along_v * v[d];
       const T mb = mass[b];
-      acc0 += mb * t[0];
-      acc1 += mb * t[1];
-      if constexpr (Dim == 3) acc2 += mb * t[2];
-      for (int d = 0; d < Dim; ++d) acc_b[d][b] -= mass_a * t[d];
-      const T vrF = vr * g.F;
-      const T rho_ab = rho_dev_a - rho_dev[b];
-      drho += mb * vrF + diff.rate(g, rho_ab, volume[b], g_dot_r, local_a, level_a);
-      drho_b[b] += mass_a * vrF + diff.rate(g, -rho_ab, volume_a, -g_dot_r,
-                                            reads_pressure ? local[b] : T(1), rho[b] * inv_rho0);
-      const T mu_ab = std::abs(vr) * g.inv_r2_eta2;
-      mu = std::max(mu, mu_ab);
-      mu_b[b] = std::max(mu_b[b], mu_ab);
+      const FluidPair f =
+          fluid_pair(visc.get(), diff, A, g, r, v, g_dot_r, pr2[b], rho[b], rho_dev[b], mb,
+                     volume[b], reads_pressure ? local[b] : T(1), inv_rho0, T(1), tensile_term);
+      acc0 += mb * f.t[0];
+      acc1 += mb * f.t[1];
+      if constexpr (Dim == 3) acc2 += mb * f.t[2];
+      for (int d = 0; d < Dim; ++d) acc_b[d][b] -= A.mass * f.t[d];
+      drho += f.drho_a;
+      drho_b[b] += f.drho_b;
+      mu = std::max(mu, f.mu);
+      mu_b[b] = std::max(mu_b[b], f.mu);
       if (xsph) {
         const T w = T(2) * g.inv_rho_sum * kernel.template W<T>(rr);
-        xs0 -= mb * w * v[0];
-        xs1 -= mb * w * v[1];
-        if constexpr (Dim == 3) xs2 -= mb * w * v[2];
-        for (int d = 0; d < Dim; ++d) xsph_accum[b * Dim + d] += mass_a * w * v[d];
+        xs0 -= mb * w * v.c[0];
+        xs1 -= mb * w * v.c[1];
+        if constexpr (Dim == 3) xs2 -= mb * w * v.c[2];
+        for (int d = 0; d < Dim; ++d) xsph_accum[b * Dim + d] += A.mass * w * v.c[d];
       }
     }
     const T acc[3] = {acc0, acc1, acc2}, xs[3] = {xs0, xs1, xs2};
@@ -428,25 +467,18 @@ class FluidForces final : public ForceModel<Dim> {
   template <int W>
   [[gnu::always_inline]] inline void rows_body(int a, const int* rows, PairSums& s) {
     constexpr int kRows = NeighborList<Dim>::kRowsPerParticle;
-    Real xa[Dim];
-    T va[Dim], gravity[Dim];
+    const FluidA A = fluid_a(a);
     const Real* px[Dim];
     const T* vel[Dim];
     T* acc_b[Dim];
     for (int d = 0; d < Dim; ++d) {
-      xa[d] = pos_[d][a];
-      va[d] = vel_[d][a];
-      gravity[d] = T(opt_.gravity[d]);
       px[d] = pos_[d].data();
       vel[d] = vel_[d].data();
       acc_b[d] = acc_[d].data();
     }
-    const T pr2_a = p_over_rho2_[a], rho_a = rho_[a], rho_dev_a = rho_dev_[a];
-    const T mass_a = mass_[a], volume_a = volume_[a];
     constexpr bool reads_pressure = Diffusion::reads_pressure;
     const T* local = reads_pressure ? local_.data() : fluid_.data();  // unread without it
-    const T local_a = reads_pressure ? local[a] : T(1), inv_rho0 = T(1.0 / opt_.rho0);
-    const T level_a = rho_a * inv_rho0;
+    const T inv_rho0 = T(1.0 / opt_.rho0);
     const T eta2 = T(eta2_), support2 = T(support2_);
     const Kernel kernel = kernel_;
     const Diffusion diff = diff_;
@@ -469,36 +501,30 @@ class FluidForces final : public ForceModel<Dim> {
 #pragma omp simd
         for (int l = 0; l < W; ++l) {
           const int b = base + l;
-          T r[Dim], v[Dim];
+          Components r, v;
           T r2 = 0, vr = 0, g_dot_r = 0;
           for (int d = 0; d < Dim; ++d) {
-            r[d] = T(xa[d] - px[d][b]);
-            v[d] = va[d] - vel[d][b];
-            r2 += r[d] * r[d];
-            vr += v[d] * r[d];
-            g_dot_r += gravity[d] * r[d];
+            r.c[d] = T(A.x[d] - px[d][b]);
+            v.c[d] = A.v[d] - vel[d][b];
+            r2 += r.c[d] * r.c[d];
+            vr += v.c[d] * r.c[d];
+            g_dot_r += A.gravity[d] * r.c[d];
           }
           // Products, not && (a branch the vectoriser cannot convert).
           const T keep = fluid[b] * T(b < b1) * T(r2 < support2);
           const T rr = std::sqrt(r2);
-          const PairScalars<T> g = pair_scalars(kernel, r2, rr, vr, rho_a + rho[b], eta2);
-          const T pterm = pr2_a + pr2[b] + visc.get().pressure_like(g);
-          const T radial = -pterm * g.F * keep;
-          const T along_v = visc.get().velocity_coeff(g) * keep;
+          const PairScalars<T> g = pair_scalars(kernel, r2, rr, vr, A.rho + rho[b], eta2);
           const T mb = mass[b];
+          const FluidPair f =
+              fluid_pair(visc.get(), diff, A, g, r, v, g_dot_r, pr2[b], rho[b], rho_dev[b], mb,
+                         volume[b], reads_pressure ? local[b] : T(1), inv_rho0, keep, T(0));
           for (int d = 0; d < Dim; ++d) {
-            const T t = radial * r[d] + along_v * v[d];
-            lane_acc[d][l] += mb * t;
-            acc_b[d][b] -= mass_a * t;
+            lane_acc[d][l] += mb * f.t[d];
+            acc_b[d][b] -= A.mass * f.t[d];
           }
-          const T vrF = vr * g.F * keep;
-          const T rho_ab = rho_dev_a - rho_dev[b];
-          lane_drho[l] +=
-              mb * vrF + keep * diff.rate(g, rho_ab, volume[b], g_dot_r, local_a, level_a);
-          drho_b[b] +=
-              mass_a * vrF + keep * diff.rate(g, -rho_ab, volume_a, -g_dot_r,
-                                              reads_pressure ? local[b] : T(1), rho[b] * inv_rho0);
-          const T mu_ab = std::abs(vr) * g.inv_r2_eta2 * keep;
+          lane_drho[l] += f.drho_a;
+          drho_b[b] += f.drho_b;
+          const T mu_ab = f.mu;
           const T mu_l = lane_mu[l];  // values, not std::max's reference (a gather)
           lane_mu[l] = mu_l < mu_ab ? mu_ab : mu_l;
           const T mu_b_old = mu_b[b];
