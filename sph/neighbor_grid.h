@@ -81,6 +81,35 @@ class NeighborGrid {
   // Particle indices in cell order (stable within a cell).
   const std::vector<int>& sorted_order() const { return sorted_; }
 
+  // Particle indices in cell order and, within each cell, by the coordinate
+  // along the rows (ties by index): a row of cells is then sorted along
+  // itself, so for_each_upper_row can trim each row to the points within
+  // the radius along it. x: the positions build() binned.
+  std::vector<int> sorted_along_rows(const std::vector<Vec<Dim>>& x) const {
+    std::vector<int> order = sorted_;
+    const int row = axis_[0];
+    const std::int64_t cells = static_cast<std::int64_t>(cell_start_.size()) - 1;
+#pragma omp parallel for schedule(dynamic, 1024)
+    for (std::int64_t c = 0; c < cells; ++c) {
+      auto b = order.begin() + cell_start_[c], e = order.begin() + cell_start_[c + 1];
+      if (e - b > 1)
+        std::sort(b, e, [&](int i, int j) {
+          return x[i][row] < x[j][row] || (x[i][row] == x[j][row] && i < j);
+        });
+    }
+    return order;
+  }
+  // True when sorted_along_rows(x) is the identity, tested in one pass.
+  bool in_order_along_rows(const std::vector<Vec<Dim>>& x) const {
+    const std::int64_t n = static_cast<std::int64_t>(sorted_.size());
+    for (std::int64_t k = 0; k < n; ++k)
+      if (sorted_[k] != k) return false;
+    const int row = axis_[0];
+    for (std::int64_t k = 0; k + 1 < n; ++k)
+      if (cell_of_[k] == cell_of_[k + 1] && x[k + 1][row] < x[k][row]) return false;
+    return true;
+  }
+
   // Calls fn(j, r_ij, r2) for every j != i with |x_i - x_j| < radius.
   template <class Fn>
   void for_each_neighbor(int i, const std::vector<Vec<Dim>>& x, Fn&& fn) const {
@@ -119,14 +148,17 @@ class NeighborGrid {
     }
   }
 
-  // For points stored in cell order (sorted_order() is the identity): calls
-  // fn(begin, end) for each contiguous range of indices above i in the rows
-  // of cells around i, which together hold every j > i in the neighbouring
-  // cells, each once. The same row from i + 1, then the rows that follow it
-  // in the order (in 2D the next row; in 3D the next row of i's plane and
-  // the three rows of the next plane).
+  // For points stored in cell order and along the rows within each cell
+  // (sorted_along_rows() was the identity): calls fn(begin, end) for each
+  // contiguous range of indices above i in the rows of cells around i,
+  // trimmed to the points less than the radius from x_i along the row;
+  // together they hold every j > i within the radius, each once. The same
+  // row from i + 1, then the rows that follow it in the order (in 2D the
+  // next row; in 3D the next row of i's plane and the three rows of the
+  // next plane).
   template <class Fn>
-  void for_each_upper_row(int i, const Vec<Dim>& p, Fn&& fn) const {
+  void for_each_upper_row(int i, const std::vector<Vec<Dim>>& x, Fn&& fn) const {
+    const Vec<Dim>& p = x[i];
     int c[Dim];
     for (int d = 0; d < Dim; ++d) {
       c[d] = static_cast<int>(std::floor((p[d] - lo_[d]) * inv_cell_));
@@ -134,9 +166,30 @@ class NeighborGrid {
     }
     const int row = axis_[0], u = axis_[1];
     const int x0 = std::max(c[row] - 1, 0), x1 = std::min(c[row] + 1, dims_[row] - 1);
+    const Real along = p[row];
     auto row_range = [&](std::int64_t row_base, std::int64_t from) {
-      const std::int64_t b = std::max(cell_start_[row_base + x0], from);
-      const std::int64_t e = cell_start_[row_base + x1 + 1];
+      std::int64_t b = std::max(cell_start_[row_base + x0], from);
+      std::int64_t e = cell_start_[row_base + x1 + 1];
+      // The row is sorted along itself: keep |x_j - x_i| < radius along it.
+      auto coord = [&](std::int64_t k) { return x[k][row]; };
+      std::int64_t lo = b, hi = e;
+      while (lo < hi) {  // first with x_j > x_i - radius
+        const std::int64_t mid = lo + (hi - lo) / 2;
+        if (coord(mid) > along - radius_)
+          hi = mid;
+        else
+          lo = mid + 1;
+      }
+      b = lo;
+      hi = e;
+      while (lo < hi) {  // first with x_j >= x_i + radius
+        const std::int64_t mid = lo + (hi - lo) / 2;
+        if (coord(mid) >= along + radius_)
+          hi = mid;
+        else
+          lo = mid + 1;
+      }
+      e = lo;
       if (b < e) fn(static_cast<int>(b), static_cast<int>(e));
     };
     std::int64_t base = 0;

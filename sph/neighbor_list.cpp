@@ -83,9 +83,7 @@ template <int Dim>
 void NeighborList<Dim>::build_row_ranges(const std::vector<Vec<Dim>>& x,
                                          const std::vector<ParticleKind>& kind) {
   const int n = static_cast<int>(x.size());
-  const std::vector<int>& order = grid_.sorted_order();
-  bool sorted = want_rows_;
-  for (int i = 0; i < n && sorted; ++i) sorted = order[i] == i;
+  const bool sorted = want_rows_ && grid_.in_order_along_rows(x);
   has_rows_ = sorted;
   row_span_ = 0;
   if (!sorted) {
@@ -100,7 +98,7 @@ void NeighborList<Dim>::build_row_ranges(const std::vector<Vec<Dim>>& x,
     for (int k = 0; k < kRowsPerParticle; ++k) r[2 * k] = r[2 * k + 1] = a + 1;
     if (kind[a] != ParticleKind::Fluid) continue;
     int k = 0;
-    grid_.for_each_upper_row(a, x[a], [&](int b, int e) {
+    grid_.for_each_upper_row(a, x, [&](int b, int e) {
       r[2 * k] = b, r[2 * k + 1] = e, ++k;
       span = std::max(span, e - 1 - a);
     });
@@ -113,7 +111,7 @@ std::vector<int> NeighborList<Dim>::sort_order(const std::vector<Vec<Dim>>& x, R
                                                Real skin) {
   grid_.set_radius(radius + skin);
   grid_.build(x);
-  return grid_.sorted_order();
+  return grid_.sorted_along_rows(x);
 }
 
 template <int Dim>

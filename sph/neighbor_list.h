@@ -54,12 +54,13 @@ class NeighborList {
   std::int64_t end(int a) const { return offset_[a + 1]; }
   const int* neighbors() const { return neighbors_.data(); }
 
-  // Row ranges: when the particles were built in the list's own cell order
-  // (sort_order() applied before build()), each fluid particle a also gets
-  // the contiguous index ranges above a of the rows of cells around it
-  // (NeighborGrid::for_each_upper_row): every pair (a, b > a) within the
-  // support is in one of them, with the solids and the far particles of
-  // those cells too. A pair loop can then read b's values contiguously,
+  // Row ranges: when the particles were built in the list's own cell order,
+  // sorted along the rows within each cell (sort_order() applied before
+  // build()), each fluid particle a also gets the contiguous index ranges
+  // above a of the rows of cells around it, trimmed along each row to
+  // radius + skin (NeighborGrid::for_each_upper_row): every pair (a, b > a)
+  // within the support is in one of them, with the solids and some far
+  // particles of those rows too. A pair loop can then read b's values contiguously,
   // without the list's indices (sph/fluid_forces.h). Ranges of a:
   // row_ranges() + kRowsPerParticle * 2 * a, kRowsPerParticle [begin, end)
   // pairs, empty ones (begin == end) last.
