@@ -15,10 +15,12 @@
 // per-particle values the pairs read are copied each evaluation into arrays
 // of T (structure of arrays), positions stay double (r_ab is taken in double,
 // then rounded). Pairs of the list's skin, beyond the support, add exactly 0:
-// the kernel and its gradient vanish there. The inner loops are scalar:
-// vectorised with `omp simd` (gathers of the neighbours' values, or a scalar
-// copy into side-by-side arrays first), they measured slower on this
-// project's machine (AMD EPYC, AVX-512) for lists of ~30 neighbours; see the
+// the kernel and its gradient vanish there. The list loops are scalar:
+// vectorised over the list (gathers of the neighbours' values, or a scalar
+// copy into side-by-side arrays first) they measured slower. In single
+// precision on AVX2 or AVX-512 the fluid-fluid pairs instead run the row
+// loop (rows_body): b over the contiguous row ranges of the list
+// (NeighborList::row_ranges()), vectorised with masked lanes. See the
 // README's speed section.
 #pragma once
 
@@ -92,10 +94,12 @@ class FluidForces final : public ForceModel<Dim> {
     const int n = static_cast<int>(ps.size());
     out.resize(n, opt_.xsph);
     prepare_pressures(ps, list);
+    // The row loop runs where its ranges exist and it measured faster (below).
+    const bool rows = uses_row_ranges() && list.has_row_ranges();
     // Pressure integration's surface pressures, from the pressures just set.
     extrapolate_to_surface_samples(ps, grid, kernel_, opt_.gravity, samples, out.surface_pressure);
     visc_.prepare(ps, grid, kernel_);
-    copy_pair_data(ps);
+    copy_pair_data(ps, rows);
     const bool dbc = opt_.boundary == BoundaryType::Dbc;
     const T solid_visc = T(opt_.boundary_viscosity_factor);
     const int* nb = list.neighbors();
@@ -116,8 +120,6 @@ class FluidForces final : public ForceModel<Dim> {
     // at most for ~3x the list's pairs), SSE2 alone; XSPH and Monaghan's
     // tensile term are not in it. Those keep the list loop.
     const RowLoop row_loop = select_row_loop();
-    const bool rows =
-        row_loop != nullptr && list.has_row_ranges() && !opt_.xsph && !opt_.tensile_correction;
     const int* row_ranges = list.row_ranges();
     constexpr int kRows = NeighborList<Dim>::kRowsPerParticle;
     const int block = std::max(rows ? list.row_span() + kPad : list.upper_span(), kMinBlock);
@@ -212,29 +214,41 @@ class FluidForces final : public ForceModel<Dim> {
   }
 
   // The per-particle values the pairs read, in T, one array each.
-  void copy_pair_data(const ParticleSet<Dim>& ps) {
+  // rows: also the positions per axis and the fluid mask, which only the
+  // row loop reads.
+  void copy_pair_data(const ParticleSet<Dim>& ps, bool rows) {
     const int n = static_cast<int>(ps.size());
     x_ = reinterpret_cast<const Real*>(ps.position.data());
     // kPad entries more, finite (the row loop's masked lanes read them).
     const int m = n + kPad;
-    for (int d = 0; d < Dim; ++d) vel_[d].resize(m), pos_[d].resize(m);
-    fluid_.resize(m), rho_.resize(m), rho_dev_.resize(m), p_over_rho2_.resize(m);
+    for (int d = 0; d < Dim; ++d) vel_[d].resize(m);
+    if (rows) {
+      for (int d = 0; d < Dim; ++d) pos_[d].resize(m);
+      fluid_.resize(m);
+    }
+    rho_.resize(m), rho_dev_.resize(m), p_over_rho2_.resize(m);
     mass_.resize(m), volume_.resize(m);
     tensile_r_.resize(n);
     if (!opt_.body_tension) pressure_floor_.resize(n);
     if constexpr (Diffusion::reads_pressure) local_.resize(m);
     for (int i = n; i < m; ++i) {
-      for (int d = 0; d < Dim; ++d) vel_[d][i] = T(0), pos_[d][i] = 0.0;
-      fluid_[i] = T(0), rho_[i] = T(opt_.rho0), rho_dev_[i] = T(0), p_over_rho2_[i] = T(0);
+      for (int d = 0; d < Dim; ++d) vel_[d][i] = T(0);
+      if (rows) {
+        for (int d = 0; d < Dim; ++d) pos_[d][i] = 0.0;
+        fluid_[i] = T(0);
+      }
+      rho_[i] = T(opt_.rho0), rho_dev_[i] = T(0), p_over_rho2_[i] = T(0);
       mass_[i] = T(0), volume_[i] = T(0);
       if constexpr (Diffusion::reads_pressure) local_[i] = T(1);
     }
     const Real B = eos_.B();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
-      for (int d = 0; d < Dim; ++d)
-        vel_[d][i] = T(ps.velocity[i][d]), pos_[d][i] = ps.position[i][d];
-      fluid_[i] = T(ps.kind[i] == ParticleKind::Fluid ? 1 : 0);
+      for (int d = 0; d < Dim; ++d) vel_[d][i] = T(ps.velocity[i][d]);
+      if (rows) {
+        for (int d = 0; d < Dim; ++d) pos_[d][i] = ps.position[i][d];
+        fluid_[i] = T(ps.kind[i] == ParticleKind::Fluid ? 1 : 0);
+      }
       const Real rho = ps.density[i];
       const Real pr2 = ps.pressure[i] / (rho * rho);
       rho_[i] = T(rho);
@@ -339,7 +353,7 @@ class FluidForces final : public ForceModel<Dim> {
   FluidA fluid_a(int a) const {
     FluidA A;
     for (int d = 0; d < Dim; ++d) {
-      A.x[d] = pos_[d][a];
+      A.x[d] = x_[a * Dim + d];
       A.v[d] = vel_[d][a];
       A.gravity[d] = T(opt_.gravity[d]);
     }
@@ -386,7 +400,8 @@ class FluidForces final : public ForceModel<Dim> {
   // The fluid-fluid pairs of a with its upper neighbours nb[0, count), each
   // evaluated once: a's share is summed into s, the partner b's share (the
   // same per-unit-mass term with the opposite sign, times m_a) is added to
-  // accum_[b]. Both shares are what the gather from each side would add.
+  // b's accumulators (acc_, drho_acc_, mu_acc_). Both shares are what the gather from each side
+  // would add.
   void sum_fluid_pairs_once(int a, const int* nb, std::int64_t count, PairSums& s) {
     const Real* x = x_;
     const FluidA A = fluid_a(a);
